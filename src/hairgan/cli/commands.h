@@ -1,0 +1,14 @@
+// The `hairgan` command: one file per subcommand (STYLE.md, after COLMAP).
+//
+// Each AddXxxCommand registers a CLI11 subcommand whose flags map one to one onto the fields of the
+// stage's options struct, and whose callback calls the tested library function. Callbacks throw
+// hairgan::Error on failure; main() prints the message and exits 1 (2 for a usage error).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace hairgan::cli {
+
+void AddVersionCommand(CLI::App& app);
+
+}  // namespace hairgan::cli

@@ -1,0 +1,29 @@
+// hairgan: one portrait photo → a 3D strand hair model (Hair-GANs). See README.md.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "hairgan/cli/commands.h"
+#include "hairgan/core/errors.h"
+#include "hairgan/core/threads.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hairgan: recover a 3D strand hair model from a single portrait photo (Hair-GANs)"};
+  app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "Worker threads (0 = all cores)")->default_val(0);
+  app.parse_complete_callback([&]() { hairgan::SetThreadCount(threads); });
+  hairgan::cli::AddVersionCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const hairgan::Error& e) {
+    std::fprintf(stderr, "hairgan: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hairgan: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

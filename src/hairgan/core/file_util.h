@@ -1,0 +1,30 @@
+// Whole-file reads and atomic writes.
+//
+// Every writer in hairgan goes through AtomicWrite: the content is written to a temporary file in
+// the destination's folder and renamed into place only when complete, so a failed or interrupted
+// write never leaves a half-written file under the final name.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace hairgan {
+
+// The bytes of a file; throws IoError naming the path when it cannot be opened or read.
+std::vector<uint8_t> ReadFileBytes(const std::string& path);
+
+// Calls write(stream) on a temporary file next to `path`, then renames it to `path`. If `write`
+// throws, or the stream fails, the temporary file is removed and the error propagates (IoError for
+// stream failures). The parent folder must exist.
+void AtomicWrite(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+// Lower-case extension of a path including the dot (".data"), or "" when there is none.
+std::string FileExtension(const std::string& path);
+
+// Creates a folder and its parents; throws IoError on failure. No-op when it exists.
+void MakeDirectories(const std::string& path);
+
+}  // namespace hairgan

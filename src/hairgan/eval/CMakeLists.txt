@@ -1,0 +1,11 @@
+# eval: metrics (DESIGN.md §10). The volume metrics need only core, so the training layer (and the
+# training-only build) can use them for validation.
+add_library(hairgan_eval
+  volume_metrics.cc
+)
+target_include_directories(hairgan_eval PUBLIC ${HAIRGAN_SRC})
+target_link_libraries(hairgan_eval PUBLIC hairgan_core)
+
+hairgan_add_test(hairgan_eval_test
+  SOURCES volume_metrics_test.cc
+  LIBS hairgan_eval)

@@ -11,7 +11,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   libpng-dev zlib1g-dev
-  libtorch-dev
+  libtorch-dev libgloo-dev
   libopencv-dev
   libdlib-dev libdlib-data
   libopenvdb-dev libboost-iostreams-dev libtbb-dev

@@ -31,6 +31,15 @@ TEST(Rng, DeterministicAndWellSpread) {
   double u = 0;
   for (int i = 0; i < n; ++i) u += r.Uniform();
   EXPECT_NEAR(u / n, 0.5, 0.01);
+  // State save/restore continues the same stream, including a cached Normal spare.
+  Rng s(11);
+  s.Normal();
+  const auto state = s.State();
+  const double next_normal = s.Normal(), next_uniform = s.Uniform();
+  Rng restored(0);
+  restored.SetState(state);
+  EXPECT_EQ(restored.Normal(), next_normal);
+  EXPECT_EQ(restored.Uniform(), next_uniform);
   // Golden value: the generator must not change silently (it would change every dataset).
   EXPECT_EQ(Rng(0).NextU64(), 0x99ec5f36cb75f2b4ULL);
 }

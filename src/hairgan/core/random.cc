@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace hairgan {
 
@@ -62,6 +63,18 @@ Eigen::Vector3d Rng::UnitVector() {
   const double z = Uniform(-1, 1), phi = Uniform(0, 2 * M_PI);
   const double r = std::sqrt(std::max(0.0, 1 - z * z));
   return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+std::array<uint64_t, 6> Rng::State() const {
+  uint64_t spare_bits;
+  std::memcpy(&spare_bits, &spare_, sizeof(spare_bits));
+  return {s_[0], s_[1], s_[2], s_[3], spare_bits, has_spare_ ? 1ULL : 0ULL};
+}
+
+void Rng::SetState(const std::array<uint64_t, 6>& state) {
+  for (int i = 0; i < 4; ++i) s_[i] = state[i];
+  std::memcpy(&spare_, &state[4], sizeof(spare_));
+  has_spare_ = state[5] != 0;
 }
 
 }  // namespace hairgan

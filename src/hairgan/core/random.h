@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 
 namespace hairgan {
@@ -24,6 +25,10 @@ class Rng {
   double Normal(double mean, double stddev);
   bool Bernoulli(double p);
   Eigen::Vector3d UnitVector();              // uniform on the sphere
+
+  // The full generator state (for checkpoints): 4 state words, the cached Normal spare and its flag.
+  std::array<uint64_t, 6> State() const;
+  void SetState(const std::array<uint64_t, 6>& state);
 
  private:
   uint64_t s_[4];

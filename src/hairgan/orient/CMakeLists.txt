@@ -1,0 +1,17 @@
+add_library(hairgan_orient
+  direction.cc
+  lab_maps.cc
+  orientation.cc
+)
+target_include_directories(hairgan_orient PUBLIC ${HAIRGAN_SRC} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(hairgan_orient PUBLIC hairgan_core hairgan_io PRIVATE ${OpenCV_LIBS})
+
+hairgan_add_test(hairgan_orient_test
+  SOURCES orientation_test.cc direction_test.cc lab_maps_test.cc
+  LIBS hairgan_orient)
+
+if(HAIRGAN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(orient_bench ${CMAKE_SOURCE_DIR}/bench/orient_bench.cc)
+  target_link_libraries(orient_bench PRIVATE hairgan_orient benchmark::benchmark)
+endif()

@@ -1,0 +1,118 @@
+// 2D hair orientation and confidence from an image (DESIGN.md §7; paper §4.2 after Chai et al.
+// 2012).
+//
+// Pipeline of EstimateOrientation, for an image of W × H pixels:
+//   1. grey = luminance 0.299 R + 0.587 G + 0.114 B (RGB order, values in [0, 1]);
+//   2. DoG pre-filter: I_0 = Gauss(grey, dog_sigma_fine) − Gauss(grey, dog_sigma_coarse);
+//   3. for k = 0 .. iterations−1:
+//        F_i = max(0, Gabor_i ⋆ I_k)  for the N orientations θ_i = π·i/N, i = 0 .. N−1;
+//        θ* = argmax_i F_i (refined to sub-bin precision when refine_peak, see below);
+//        V  = sqrt(Σ_i d(θ_i, θ*)·(F_i − F_max)²), d = undirected angular distance in radians;
+//        V ← V / max V (max over the mask when one is given, else over the whole image);
+//        C_k = clamp((V − confidence_low) / (confidence_high − confidence_low), 0, 1);
+//        "feeding back" (feedback = kVariance, the default): the next input is the normalised
+//        confidence measure BEFORE the clamp, I_{k+1} = V / max V (whole image, values in [0, 1],
+//        no DoG). feedback = kConfidence feeds the clamped C_k instead, as the authors' code does;
+//        its saturation adds harmonics that alias on fine regular patterns (measured on gratings of
+//        period 4.5 px after 3 iterations: mean error 9.2° at 20 angles, against 0.35° with
+//        kVariance and 0.65° after 1 iteration). The result is θ*, C of the LAST iteration, or per
+//        pixel of the iteration with the highest C when keep_best_iteration.
+//   4. confidence is set to 0 outside the mask (when a mask is given); angles are kept everywhere.
+//
+// Angle convention (used everywhere in orient/): θ ∈ [0, π) is an UNDIRECTED line orientation whose
+// direction vector is (cos θ, sin θ) in model-space image axes, x right and **y up** (image rows go
+// down, so a line running towards row+1 at column+1 has θ = 135°). θ = 0 is horizontal, θ = π/2
+// vertical.
+//
+// Gabor kernel i (real, size kernel_size², centre at the middle tap): for a tap at pixel offset
+// (du right, dv down) let a = offset·n (across the strand, n = (−sin θ_i, cos θ_i) in y-up axes)
+// and b = offset·t (along the strand, t = (cos θ_i, sin θ_i)); then
+//   k_i = exp(−½ (a²/σx² + b²/σy²)) · cos(2π a/λ + phase),
+// so the stripes of the kernel run along θ_i: it responds most to strands of orientation θ_i.
+// Filtering is correlation (like cv::filter2D) with mirrored borders, computed with one forward DFT
+// of the padded input and one inverse DFT per orientation (OpenCV's real DFT), in parallel over
+// orientations (core ParallelFor, --threads).
+//
+// Sub-bin refinement (refine_peak, on by default; an addition to the authors' method): a parabola
+// through the raw responses of bins m−1, m, m+1 (circular) moves θ* by at most half a bin; it
+// removes the quantisation error of π/(2N) (2.8° for N = 32). With refine_peak = false θ* = θ_m
+// exactly.
+//
+// Memory: N response planes of W·H floats are held at once (N = 32 at 1024²: 128 MiB; N = 180:
+// 720 MiB), plus the kernel spectra when they fit in spectra_cache_bytes (else they are recomputed
+// in every iteration).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hairgan/core/types.h"
+
+namespace hairgan {
+
+struct OrientOptions {
+  // Number of Gabor orientations over [0, π); ≥ 4. The paper uses 32, later codes 180.
+  int orientations = 32;
+  // Gabor kernel size in pixels (odd, 3 .. 63).
+  int kernel_size = 17;
+  // Gaussian width across the stripes (along the wave), pixels, > 0.
+  double sigma_x = 1.8;
+  // Gaussian width along the stripes (along the strand), pixels, > 0.
+  double sigma_y = 2.4;
+  // Wavelength of the cosine, pixels, > 0.
+  double wavelength = 4.0;
+  // Phase of the cosine, radians (0 = even, symmetric kernel).
+  double phase = 0.0;
+  // DoG pre-filter: fine and coarse Gaussian σ in pixels (0 < fine < coarse).
+  double dog_sigma_fine = 0.4;
+  double dog_sigma_coarse = 10.0;
+  // Iterations of estimation with confidence feedback (1 .. 10; the paper uses 3 to 5).
+  int iterations = 3;
+  // Confidence clamp: C = clamp((V − low) / (high − low), 0, 1), 0 ≤ low < high ≤ 1.
+  double confidence_low = 0.01;
+  double confidence_high = 0.4;
+  // What is fed back as the next iteration's input (see the header comment).
+  enum class Feedback { kConfidence, kVariance };
+  Feedback feedback = Feedback::kVariance;
+  // Keep, per pixel, the angle and confidence of the iteration with the highest confidence (the
+  // authors' code) instead of those of the last iteration.
+  bool keep_best_iteration = false;
+  // Refine the argmax to sub-bin precision with a parabola (see the header comment).
+  bool refine_peak = true;
+  // Kernel spectra are kept for all iterations when they take at most this many bytes.
+  int64_t spectra_cache_bytes = int64_t{512} << 20;
+
+  // Throws InvalidArgument naming the field when a value is out of range.
+  void Check() const;
+};
+
+// Undirected orientation per pixel, index [v·width + u], row 0 at the top.
+struct OrientationField {
+  int width = 0, height = 0;
+  // θ ∈ [0, π) radians; line direction (cos θ, sin θ) in x right, y up (see the header comment).
+  std::vector<float> angle;
+  // Confidence in [0, 1] (0 outside the mask).
+  std::vector<float> confidence;
+};
+
+// Luminance of an image with 1 (grey), 2 (grey + alpha), 3 (RGB) or 4 (RGBA) channels, [v·W + u].
+std::vector<float> Luminance(const Image& image);
+
+// The estimator of the header comment. `mask` is empty or holds width·height bytes (non-zero =
+// hair, index [v·width + u]); throws InvalidArgument for a wrong mask size or an image under 2×2
+// pixels.
+OrientationField EstimateOrientation(const OrientOptions& options, const Image& image,
+                                     const std::vector<uint8_t>& mask = {});
+// Same on a grey image given as width·height luminance values in [0, 1].
+OrientationField EstimateOrientation(const OrientOptions& options, int width, int height,
+                                     const std::vector<float>& grey,
+                                     const std::vector<uint8_t>& mask = {});
+
+// The Gabor kernel of orientation θ (radians, y-up convention), kernel_size² taps, row-major with
+// row 0 at the top (pixel offsets du right, dv down). For tests and inspection.
+std::vector<float> GaborKernel(const OrientOptions& options, double theta);
+
+// Undirected angular difference |θa − θb| folded into [0, π/2] (radians).
+double UndirectedAngleDifference(double theta_a, double theta_b);
+
+}  // namespace hairgan

@@ -1,0 +1,618 @@
+#include "hairgan/render/render.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/core/errors.h"
+#include "hairgan/core/model_space.h"
+#include "hairgan/core/threads.h"
+
+namespace hairgan {
+
+namespace {
+
+constexpr int kTile = 32;  // hair pass works on kTile × kTile pixel tiles
+constexpr float kNoDepth = -std::numeric_limits<float>::infinity();
+
+// One projected piece of a strand segment.
+struct Piece {
+  float u0, v0, u1, v1;  // continuous pixel coordinates of the ends
+  float z0, z1;          // model-space z of the ends
+  float r, g, b;         // linear colour
+  float dx, dy;          // unit growth direction, model axes (x right, y up)
+};
+
+std::string Range(const char* field, double value, const char* range) {
+  return std::string("RenderOptions.") + field + " = " + std::to_string(value) + " is outside " +
+         range;
+}
+
+void CheckIn(const char* field, double value, double lo, double hi, const char* range) {
+  CheckArgument(std::isfinite(value) && value >= lo && value <= hi, Range(field, value, range));
+}
+
+void CheckColor(const char* field, const Eigen::Vector3f& c) {
+  for (int i = 0; i < 3; ++i) {
+    CheckArgument(std::isfinite(c[i]) && c[i] >= 0 && c[i] <= 1,
+                  std::string("RenderOptions.") + field + " has a component " +
+                      std::to_string(c[i]) + " outside [0, 1]");
+  }
+}
+
+Eigen::Vector3f ToLinear(const Eigen::Vector3f& c) {
+  return {SrgbToLinear(c[0]), SrgbToLinear(c[1]), SrgbToLinear(c[2])};
+}
+
+// Constants of the hair shading, derived once from the options.
+struct HairShading {
+  Eigen::Vector3d light, half;  // unit vectors towards the light, and half vector with the view
+  Eigen::Vector3d head_center;
+  Eigen::Vector3f base;  // linear albedo
+  double ambient, diffuse, spec, spec_exp, spec_shift, sec, sec_exp, sec_shift;
+  double root_darkening, root_fade;
+
+  explicit HairShading(const RenderOptions& o) {
+    light = o.light_direction.normalized();
+    half = (light + Eigen::Vector3d::UnitZ()).normalized();
+    head_center = o.head_center;
+    base = ToLinear(o.hair_color);
+    ambient = o.ambient;
+    diffuse = o.diffuse;
+    spec = o.specular_strength;
+    spec_exp = o.specular_exponent;
+    spec_shift = o.specular_shift;
+    sec = o.secondary_strength;
+    sec_exp = o.secondary_exponent;
+    sec_shift = o.secondary_shift;
+    root_darkening = o.root_darkening;
+    root_fade = o.root_fade;
+  }
+
+  // Linear colour of a strand piece with unit tangent t at point p; `brightness` scales it all.
+  Eigen::Vector3f Shade(const Eigen::Vector3d& t, const Eigen::Vector3d& p,
+                        double brightness) const {
+    // Shell normal: away from the head centre, orthogonal to the tangent.
+    Eigen::Vector3d n = p - head_center;
+    n -= n.dot(t) * t;
+    if (n.squaredNorm() < 1e-12) {
+      n = Eigen::Vector3d::UnitZ() - t.z() * t;
+      if (n.squaredNorm() < 1e-12) n = Eigen::Vector3d::UnitX();
+    }
+    n.normalize();
+    const double tl = t.dot(light);
+    const double sin_tl = std::sqrt(std::max(0.0, 1.0 - tl * tl));
+    // Facing the light: 1 on the lit side of the shell, 0.35 on the far side, smooth in between.
+    const double facing = std::clamp(0.5 + 0.5 * n.dot(light), 0.0, 1.0);
+    const double shadow = 0.35 + 0.65 * facing;
+    auto lobe = [&](double shift, double exponent) {
+      const Eigen::Vector3d ts = (t + shift * n).normalized();
+      const double th = ts.dot(half);
+      return std::pow(std::max(0.0, 1.0 - th * th), 0.5 * exponent);
+    };
+    const double primary = spec > 0 ? spec * lobe(spec_shift, spec_exp) : 0.0;
+    const double secondary = sec > 0 ? sec * lobe(sec_shift, sec_exp) : 0.0;
+    const double body = ambient + diffuse * sin_tl * shadow + secondary * facing;
+    const double white = primary * facing;
+    Eigen::Vector3f c;
+    for (int i = 0; i < 3; ++i) c[i] = static_cast<float>(brightness * (base[i] * body + white));
+    return c;
+  }
+};
+
+// The bust pass: front-most bust depth and shaded linear colour per pixel.
+struct BustLayer {
+  std::vector<float> z;      // S·S, kNoDepth where the bust is not seen
+  std::vector<float> color;  // S·S·3 linear RGB (background where no bust is seen)
+};
+
+BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
+  const int s = o.size;
+  const size_t n_pixels = static_cast<size_t>(s) * s;
+  BustLayer layer;
+  layer.z.assign(n_pixels, kNoDepth);
+  layer.color.resize(n_pixels * 3);
+  std::vector<float> normals;  // S·S·3, interpolated vertex normal of the winning fragment
+  const ImageCamera camera(s);
+  if (mesh != nullptr && !mesh->faces.empty()) {
+    normals.assign(n_pixels * 3, 0.0f);
+    const size_t nv = mesh->vertices.size();
+    std::vector<Eigen::Vector3f> projected(nv);
+    std::vector<Eigen::Vector3f> vertex_normals(nv, Eigen::Vector3f::Zero());
+    for (size_t i = 0; i < nv; ++i) {
+      const Eigen::Vector3d p = mesh->vertices[i].cast<double>();
+      const Eigen::Vector2d uv = camera.PointToPixel(p);
+      projected[i] = {static_cast<float>(uv.x()), static_cast<float>(uv.y()),
+                      static_cast<float>(p.z())};
+    }
+    for (const Eigen::Vector3i& f : mesh->faces) {
+      for (int k = 0; k < 3; ++k) {
+        CheckArgument(f[k] >= 0 && static_cast<size_t>(f[k]) < nv,
+                      "bust mesh face refers to vertex " + std::to_string(f[k]) + " of " +
+                          std::to_string(nv));
+      }
+      const Eigen::Vector3f a = mesh->vertices[f[0]], b = mesh->vertices[f[1]],
+                            c = mesh->vertices[f[2]];
+      const Eigen::Vector3f area_normal = (b - a).cross(c - a);  // length = 2 · area
+      for (int k = 0; k < 3; ++k) vertex_normals[f[k]] += area_normal;
+    }
+    for (Eigen::Vector3f& n : vertex_normals) {
+      if (n.squaredNorm() > 0) n.normalize();
+    }
+    // Row bands rasterised in parallel; every band scans all triangles (cheap bbox rejection).
+    constexpr int kBand = 16;
+    const int bands = (s + kBand - 1) / kBand;
+    ParallelFor(0, bands, [&](int64_t band) {
+      const int row0 = static_cast<int>(band) * kBand;
+      const int row1 = std::min(s, row0 + kBand);  // exclusive
+      for (const Eigen::Vector3i& f : mesh->faces) {
+        const Eigen::Vector3f& a = projected[f[0]];
+        const Eigen::Vector3f& b = projected[f[1]];
+        const Eigen::Vector3f& c = projected[f[2]];
+        const float vmin = std::min({a.y(), b.y(), c.y()});
+        const float vmax = std::max({a.y(), b.y(), c.y()});
+        // Pixel row v is covered when its centre v + 0.5 lies in [vmin, vmax].
+        const int y0 = std::max(row0, static_cast<int>(std::ceil(vmin - 0.5f)));
+        const int y1 = std::min(row1 - 1, static_cast<int>(std::floor(vmax - 0.5f)));
+        if (y0 > y1) continue;
+        const float umin = std::min({a.x(), b.x(), c.x()});
+        const float umax = std::max({a.x(), b.x(), c.x()});
+        const int x0 = std::max(0, static_cast<int>(std::ceil(umin - 0.5f)));
+        const int x1 = std::min(s - 1, static_cast<int>(std::floor(umax - 0.5f)));
+        if (x0 > x1) continue;
+        const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+        if (std::abs(area) < 1e-12f) continue;
+        const float inv_area = 1.0f / area;
+        for (int y = y0; y <= y1; ++y) {
+          const float py = y + 0.5f;
+          for (int x = x0; x <= x1; ++x) {
+            const float px = x + 0.5f;
+            // Barycentric weights (sign-normalised so both windings work).
+            const float w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv_area;
+            const float w1 = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) * inv_area;
+            const float w2 = 1.0f - w0 - w1;
+            if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+            const float z = w0 * a.z() + w1 * b.z() + w2 * c.z();
+            const size_t i = static_cast<size_t>(y) * s + x;
+            if (z <= layer.z[i]) continue;
+            layer.z[i] = z;
+            const Eigen::Vector3f n =
+                w0 * vertex_normals[f[0]] + w1 * vertex_normals[f[1]] + w2 * vertex_normals[f[2]];
+            normals[i * 3 + 0] = n.x();
+            normals[i * 3 + 1] = n.y();
+            normals[i * 3 + 2] = n.z();
+          }
+        }
+      }
+    });
+  }
+  const Eigen::Vector3f background = ToLinear(o.background);
+  const Eigen::Vector3f skin = ToLinear(o.skin_color);
+  const Eigen::Vector3f light = o.light_direction.normalized().cast<float>();
+  ParallelFor(0, s, [&](int64_t v) {
+    for (int u = 0; u < s; ++u) {
+      const size_t i = static_cast<size_t>(v) * s + u;
+      Eigen::Vector3f c = background;
+      if (o.draw_bust && layer.z[i] != kNoDepth) {
+        Eigen::Vector3f n(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
+        if (n.squaredNorm() > 0) n.normalize();
+        const float lambert = std::max(0.0f, n.dot(light));
+        c = skin * static_cast<float>(o.skin_ambient + (1.0 - o.skin_ambient) * lambert);
+      }
+      for (int k = 0; k < 3; ++k) layer.color[i * 3 + k] = c[k];
+    }
+  });
+  return layer;
+}
+
+// Projected pieces of all strands, in strand order (deterministic).
+std::vector<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
+  const ImageCamera camera(o.size);
+  const double inv_pixel = 1.0 / camera.pixel_size();
+  const double max_piece = o.max_piece_px;
+  const int64_t n_strands = static_cast<int64_t>(hair.strands.size());
+  auto piece_count = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) -> int64_t {
+    const double len_px = std::hypot(double{b.x()} - a.x(), double{b.y()} - a.y()) * inv_pixel;
+    if (!(len_px > 1e-4)) return 0;  // seen end-on (or NaN): draws nothing
+    return static_cast<int64_t>(std::ceil(len_px / max_piece));
+  };
+  std::vector<int64_t> offsets(n_strands + 1, 0);
+  ParallelFor(0, n_strands, [&](int64_t i) {
+    const Strand& strand = hair.strands[i];
+    int64_t count = 0;
+    for (size_t k = 1; k < strand.size(); ++k) count += piece_count(strand[k - 1], strand[k]);
+    offsets[i + 1] = count;
+  });
+  for (int64_t i = 0; i < n_strands; ++i) offsets[i + 1] += offsets[i];
+  CheckArgument(offsets.back() < (int64_t{1} << 32) - 1,
+                "hair model too large to render: " + std::to_string(offsets.back()) + " pieces");
+  std::vector<Piece> pieces(offsets.back());
+  const HairShading shading(o);
+  ParallelFor(0, n_strands, [&](int64_t i) {
+    const Strand& strand = hair.strands[i];
+    if (strand.size() < 2) return;
+    Rng rng = Rng::ForTask(o.strand_seed, static_cast<uint64_t>(i));
+    const double jitter = std::max(0.2, 1.0 + o.strand_jitter * rng.Normal());
+    const double length = StrandLength(strand);
+    double arc = 0;
+    Piece* out = pieces.data() + offsets[i];
+    for (size_t k = 1; k < strand.size(); ++k) {
+      const Eigen::Vector3d a = strand[k - 1].cast<double>();
+      const Eigen::Vector3d b = strand[k].cast<double>();
+      const double seg_len = (b - a).norm();
+      const int64_t count = piece_count(strand[k - 1], strand[k]);
+      if (count > 0) {
+        const Eigen::Vector3d t = (b - a) / seg_len;
+        const Eigen::Vector2d d2 = Eigen::Vector2d(b.x() - a.x(), b.y() - a.y()).normalized();
+        for (int64_t j = 0; j < count; ++j) {
+          const double f0 = static_cast<double>(j) / count;
+          const double f1 = static_cast<double>(j + 1) / count;
+          const Eigen::Vector3d p0 = a + f0 * (b - a);
+          const Eigen::Vector3d p1 = a + f1 * (b - a);
+          const double along = length > 0 ? (arc + 0.5 * (f0 + f1) * seg_len) / length : 1.0;
+          const double root = 1.0 - o.root_darkening * std::max(0.0, 1.0 - along / o.root_fade);
+          const Eigen::Vector3f c = shading.Shade(t, 0.5 * (p0 + p1), jitter * root);
+          const Eigen::Vector2d uv0 = camera.PointToPixel(p0);
+          const Eigen::Vector2d uv1 = camera.PointToPixel(p1);
+          Piece& piece = *out++;
+          piece.u0 = static_cast<float>(uv0.x());
+          piece.v0 = static_cast<float>(uv0.y());
+          piece.u1 = static_cast<float>(uv1.x());
+          piece.v1 = static_cast<float>(uv1.y());
+          piece.z0 = static_cast<float>(p0.z());
+          piece.z1 = static_cast<float>(p1.z());
+          piece.r = c[0];
+          piece.g = c[1];
+          piece.b = c[2];
+          piece.dx = static_cast<float>(d2.x());
+          piece.dy = static_cast<float>(d2.y());
+        }
+      }
+      arc += seg_len;
+    }
+  });
+  return pieces;
+}
+
+// Exact area of a unit pixel square covered by an infinite strip of half width h whose centre line
+// lies at distance d from the pixel centre, for a line direction (cx, cy) (unit, absolute values).
+// Projected on the strip normal, a uniform point of the square is the sum of two uniform variables
+// of widths cx and cy (a trapezoid density); the coverage is the probability that it lies within
+// the strip: F(d + h) − F(d − h) with F the trapezoid's distribution function.
+struct StripCoverage {
+  float a, b;   // widths of the two uniform variables, a ≥ b ≥ 0, a ≥ √2/2
+  float h;      // half width of the strip
+  float reach;  // coverage is 0 for d ≥ reach
+  float inv_2ab;
+  StripCoverage(float cx, float cy, float half_width) : h(half_width) {
+    a = std::max(cx, cy);
+    b = std::min(cx, cy);
+    if (b < 1e-4f) b = 0;  // axis-aligned: a box
+    reach = h + 0.5f * (a + b);
+    inv_2ab = b > 0 ? 1.0f / (2 * a * b) : 0.0f;
+  }
+  // Distribution function of the projected offset, x measured from the centre.
+  float Cdf(float x) const {
+    const float t = x + 0.5f * (a + b);  // in [0, a + b]
+    if (t <= 0) return 0;
+    if (t >= a + b) return 1;
+    if (b == 0) return t / a;
+    if (t < b) return t * t * inv_2ab;
+    if (t <= a) return (t - 0.5f * b) / a;
+    const float r = a + b - t;
+    return 1 - r * r * inv_2ab;
+  }
+  float operator()(float d) const { return Cdf(d + h) - Cdf(d - h); }
+};
+
+// Pixel bounds [x0, x1] × [y0, y1] (inclusive) a piece may touch; false when none in the image.
+bool PieceBounds(const Piece& p, float reach, int size, int* x0, int* x1, int* y0, int* y1) {
+  // Pixel x is touched when |x + 0.5 − u| < reach for some u of the piece.
+  const float umin = std::min(p.u0, p.u1) - reach, umax = std::max(p.u0, p.u1) + reach;
+  const float vmin = std::min(p.v0, p.v1) - reach, vmax = std::max(p.v0, p.v1) + reach;
+  if (!(umax > 0.0f && vmax > 0.0f && umin < size && vmin < size)) return false;
+  *x0 = std::max(0, static_cast<int>(std::floor(umin - 0.5f)));
+  *x1 = std::min(size - 1, static_cast<int>(std::ceil(umax - 0.5f)));
+  *y0 = std::max(0, static_cast<int>(std::floor(vmin - 0.5f)));
+  *y1 = std::min(size - 1, static_cast<int>(std::ceil(vmax - 0.5f)));
+  return *x0 <= *x1 && *y0 <= *y1;
+}
+
+}  // namespace
+
+void RenderOptions::Check() const {
+  CheckArgument(size >= 1 && size <= 32768,
+                "RenderOptions.size = " + std::to_string(size) + " is outside [1, 32768]");
+  CheckIn("hair_width_px", hair_width_px, 1e-6, 16, "(0, 16]");
+  CheckIn("max_piece_px", max_piece_px, 1, 1e6, "[1, 1e6]");
+  CheckColor("hair_color", hair_color);
+  CheckIn("ambient", ambient, 0, 2, "[0, 2]");
+  CheckIn("diffuse", diffuse, 0, 2, "[0, 2]");
+  CheckIn("specular_strength", specular_strength, 0, 4, "[0, 4]");
+  CheckIn("specular_exponent", specular_exponent, 1, 10000, "[1, 10000]");
+  CheckIn("specular_shift", specular_shift, -1, 1, "[-1, 1]");
+  CheckIn("secondary_strength", secondary_strength, 0, 4, "[0, 4]");
+  CheckIn("secondary_exponent", secondary_exponent, 1, 10000, "[1, 10000]");
+  CheckIn("secondary_shift", secondary_shift, -1, 1, "[-1, 1]");
+  CheckIn("strand_jitter", strand_jitter, 0, 1, "[0, 1]");
+  CheckIn("root_darkening", root_darkening, 0, 1, "[0, 1]");
+  CheckIn("root_fade", root_fade, 1e-6, 1, "(0, 1]");
+  CheckArgument(light_direction.allFinite() && light_direction.norm() > 1e-9,
+                "RenderOptions.light_direction must be a finite non-zero vector");
+  CheckArgument(head_center.allFinite(), "RenderOptions.head_center must be finite");
+  CheckIn("bust_depth_bias", bust_depth_bias, 0, 0.05, "[0, 0.05]");
+  CheckColor("skin_color", skin_color);
+  CheckIn("skin_ambient", skin_ambient, 0, 2, "[0, 2]");
+  CheckColor("background", background);
+}
+
+float SrgbToLinear(float c) {
+  c = std::clamp(c, 0.0f, 1.0f);
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+float LinearToSrgb(float c) {
+  c = std::clamp(c, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
+                           const TriangleMesh* bust_mesh) {
+  options.Check();
+  const int s = options.size;
+  const BustLayer bust = RasteriseBust(options, bust_mesh);
+  const std::vector<Piece> pieces = MakePieces(options, hair);
+
+  // Line footprint: a strip of width w px (scaled from 1024) whose exact area coverage of each
+  // pixel square is computed (StripCoverage), so a line's total opacity is w × its length at every
+  // angle and sub-pixel offset.
+  const float width = static_cast<float>(options.hair_width_px * s / 1024.0);
+  const float half_width = 0.5f * width;
+  // "Strong" fragments (used first for the direction map): the centre line passes within this of
+  // the pixel centre; at least half a pixel so every line has strong pixels.
+  const float strong_dist = std::max(half_width, 0.5f);
+  const float reach = half_width + 0.7072f;  // a pixel square reaches ≤ √2/2 from its centre
+
+  // Bin pieces into tiles: chunks of pieces count, then fill, so that it runs in parallel.
+  const int tiles_x = (s + kTile - 1) / kTile;
+  const int n_tiles = tiles_x * tiles_x;
+  const int64_t n_pieces = static_cast<int64_t>(pieces.size());
+  const int64_t n_chunks = std::clamp<int64_t>(n_pieces / 8192, 1, 64);
+  auto chunk_begin = [&](int64_t c) { return n_pieces * c / n_chunks; };
+  std::vector<uint32_t> counts(static_cast<size_t>(n_chunks) * n_tiles, 0);
+  auto for_tiles = [&](const Piece& p, auto&& f) {
+    int x0, x1, y0, y1;
+    if (!PieceBounds(p, reach, s, &x0, &x1, &y0, &y1)) return;
+    for (int ty = y0 / kTile; ty <= y1 / kTile; ++ty) {
+      for (int tx = x0 / kTile; tx <= x1 / kTile; ++tx) f(ty * tiles_x + tx);
+    }
+  };
+  ParallelFor(0, n_chunks, [&](int64_t c) {
+    uint32_t* count = counts.data() + c * n_tiles;
+    for (int64_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
+      for_tiles(pieces[i], [&](int t) { ++count[t]; });
+    }
+  });
+  std::vector<int64_t> tile_start(n_tiles + 1, 0);
+  std::vector<int64_t> cursor(counts.size());
+  {
+    int64_t total = 0;
+    for (int t = 0; t < n_tiles; ++t) {
+      tile_start[t] = total;
+      for (int64_t c = 0; c < n_chunks; ++c) {
+        cursor[c * n_tiles + t] = total;
+        total += counts[c * n_tiles + t];
+      }
+    }
+    tile_start[n_tiles] = total;
+  }
+  std::vector<uint32_t> binned(tile_start[n_tiles]);
+  ParallelFor(0, n_chunks, [&](int64_t c) {
+    int64_t* next = cursor.data() + c * n_tiles;
+    for (int64_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
+      for_tiles(pieces[i], [&](int t) { binned[next[t]++] = static_cast<uint32_t>(i); });
+    }
+  });
+
+  RenderResult result;
+  result.color = Image(s, s, 3);
+  result.mask = Image(s, s, 1);
+  result.direction = Image(s, s, 2);
+  result.depth = Image(s, s, 1);
+  result.bust_mask = Image(s, s, 1);
+  const float z_min = static_cast<float>(ModelBox::Origin().z());
+  const float inv_depth = static_cast<float>(1.0 / ModelBox::Size().z());
+  const float bias = static_cast<float>(options.bust_depth_bias);
+  const bool occlude = options.bust_occludes;
+
+  ParallelFor(0, n_tiles, [&](int64_t tile) {
+    const int tx0 = static_cast<int>(tile % tiles_x) * kTile;
+    const int ty0 = static_cast<int>(tile / tiles_x) * kTile;
+    const int tw = std::min(kTile, s - tx0), th = std::min(kTile, s - ty0);
+    // Tile-local buffers, index (y − ty0)·kTile + (x − tx0).
+    float color[kTile * kTile][3];
+    float alpha[kTile * kTile];
+    float bust_z[kTile * kTile];
+    float strong_z[kTile * kTile], weak_z[kTile * kTile];
+    float strong_dir[kTile * kTile][2], weak_dir[kTile * kTile][2];
+    for (int y = 0; y < th; ++y) {
+      for (int x = 0; x < tw; ++x) {
+        const int l = y * kTile + x;
+        const size_t g = static_cast<size_t>(ty0 + y) * s + tx0 + x;
+        for (int k = 0; k < 3; ++k) color[l][k] = bust.color[g * 3 + k];
+        alpha[l] = 0;
+        bust_z[l] = occlude ? bust.z[g] : kNoDepth;
+        strong_z[l] = weak_z[l] = kNoDepth;
+      }
+    }
+    // Back to front: sort by mean depth (ties by piece index, so the order is deterministic).
+    std::vector<std::pair<float, uint32_t>> order;
+    order.reserve(tile_start[tile + 1] - tile_start[tile]);
+    for (int64_t k = tile_start[tile]; k < tile_start[tile + 1]; ++k) {
+      const Piece& p = pieces[binned[k]];
+      order.emplace_back(p.z0 + p.z1, binned[k]);
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& entry : order) {
+      const Piece& p = pieces[entry.second];
+      int x0, x1, y0, y1;
+      PieceBounds(p, reach, s, &x0, &x1, &y0, &y1);
+      x0 = std::max(x0, tx0);
+      x1 = std::min(x1, tx0 + tw - 1);
+      y0 = std::max(y0, ty0);
+      y1 = std::min(y1, ty0 + th - 1);
+      const float ex = p.u1 - p.u0, ey = p.v1 - p.v0;
+      const float len2 = ex * ex + ey * ey;
+      const float inv_len2 = 1.0f / len2;
+      const float inv_len = std::sqrt(inv_len2);
+      const StripCoverage strip(std::abs(ex) * inv_len, std::abs(ey) * inv_len, half_width);
+      for (int y = y0; y <= y1; ++y) {
+        const float cy = y + 0.5f - p.v0;
+        for (int x = x0; x <= x1; ++x) {
+          const float cx = x + 0.5f - p.u0;
+          // Half-open pieces [0, 1): consecutive pieces of a strand do not overlap.
+          const float t = (cx * ex + cy * ey) * inv_len2;
+          if (t < 0.0f || t >= 1.0f) continue;
+          const float dist = std::abs(cx * ey - cy * ex) * inv_len;
+          if (dist >= strip.reach) continue;
+          const float coverage = strip(dist);
+          if (coverage <= 0.0f) continue;
+          const int l = (y - ty0) * kTile + (x - tx0);
+          const float z = p.z0 + t * (p.z1 - p.z0);
+          if (z < bust_z[l] - bias) continue;  // behind the bust
+          const float a = coverage;
+          color[l][0] += a * (p.r - color[l][0]);
+          color[l][1] += a * (p.g - color[l][1]);
+          color[l][2] += a * (p.b - color[l][2]);
+          alpha[l] += a * (1.0f - alpha[l]);
+          if (dist <= strong_dist) {
+            if (z > strong_z[l]) {
+              strong_z[l] = z;
+              strong_dir[l][0] = p.dx;
+              strong_dir[l][1] = p.dy;
+            }
+          } else if (z > weak_z[l]) {
+            weak_z[l] = z;
+            weak_dir[l][0] = p.dx;
+            weak_dir[l][1] = p.dy;
+          }
+        }
+      }
+    }
+    for (int y = 0; y < th; ++y) {
+      for (int x = 0; x < tw; ++x) {
+        const int l = y * kTile + x;
+        const int u = tx0 + x, v = ty0 + y;
+        for (int k = 0; k < 3; ++k) result.color.at(u, v, k) = LinearToSrgb(color[l][k]);
+        result.mask.at(u, v) = alpha[l];
+        const size_t g = static_cast<size_t>(v) * s + u;
+        result.bust_mask.at(u, v) = options.draw_bust && bust.z[g] != kNoDepth ? 1.0f : 0.0f;
+        const bool strong = strong_z[l] != kNoDepth;
+        if (strong || weak_z[l] != kNoDepth) {
+          const float* d = strong ? strong_dir[l] : weak_dir[l];
+          result.direction.at(u, v, 0) = d[0];
+          result.direction.at(u, v, 1) = d[1];
+          const float z = strong ? strong_z[l] : weak_z[l];
+          result.depth.at(u, v) = std::clamp((z - z_min) * inv_depth, 0.0f, 1.0f);
+        }
+      }
+    }
+  });
+  return result;
+}
+
+RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair) {
+  return RenderStrands(options, hair, static_cast<const TriangleMesh*>(nullptr));
+}
+
+// ---- Random appearance ---------------------------------------------------------------------
+
+namespace {
+
+struct ShadeSpec {
+  HairShade shade;
+  const char* name;
+  double probability;
+  Eigen::Vector3f center;  // sRGB
+  double spread;           // relative brightness std-dev
+};
+
+// Typical sRGB hair colours, loosely after measured hair reflectance charts (e.g. the
+// Fischer–Saller scale): black and dark brown dominate worldwide, then browns, blond, red, grey.
+const ShadeSpec kShades[] = {
+    {HairShade::kBlack, "black", 0.30, {0.06f, 0.05f, 0.05f}, 0.25},
+    {HairShade::kDarkBrown, "dark brown", 0.25, {0.17f, 0.11f, 0.07f}, 0.20},
+    {HairShade::kBrown, "brown", 0.16, {0.33f, 0.21f, 0.12f}, 0.15},
+    {HairShade::kLightBrown, "light brown", 0.09, {0.50f, 0.36f, 0.22f}, 0.12},
+    {HairShade::kBlond, "blond", 0.08, {0.78f, 0.64f, 0.42f}, 0.10},
+    {HairShade::kRed, "red", 0.05, {0.55f, 0.22f, 0.10f}, 0.15},
+    {HairShade::kGrey, "grey", 0.07, {0.66f, 0.65f, 0.63f}, 0.15},
+};
+
+const ShadeSpec& Spec(HairShade shade) {
+  for (const ShadeSpec& s : kShades) {
+    if (s.shade == shade) return s;
+  }
+  throw InvalidArgument("unknown hair shade " + std::to_string(static_cast<int>(shade)));
+}
+
+}  // namespace
+
+std::string HairShadeName(HairShade shade) { return Spec(shade).name; }
+
+HairShade RandomHairShade(Rng& rng) {
+  double u = rng.Uniform();
+  for (const ShadeSpec& s : kShades) {
+    if (u < s.probability) return s.shade;
+    u -= s.probability;
+  }
+  return kShades[0].shade;  // rounding: probabilities sum to 1
+}
+
+Eigen::Vector3f RandomHairColor(HairShade shade, Rng& rng) {
+  const ShadeSpec& spec = Spec(shade);
+  const double brightness = std::clamp(1.0 + spec.spread * rng.Normal(), 0.5, 1.5);
+  Eigen::Vector3f c;
+  for (int i = 0; i < 3; ++i) {
+    const double tint = 1.0 + 0.04 * rng.Normal();  // small hue variation per channel
+    c[i] = static_cast<float>(std::clamp(spec.center[i] * brightness * tint, 0.0, 1.0));
+  }
+  return c;
+}
+
+RenderOptions RandomRenderOptions(Rng& rng, const RenderOptions& base) {
+  RenderOptions o = base;
+  const HairShade shade = RandomHairShade(rng);
+  o.hair_color = RandomHairColor(shade, rng);
+  const double azimuth = rng.Uniform(-70.0, 70.0) * M_PI / 180.0;    // about +y, 0 = camera
+  const double elevation = rng.Uniform(-10.0, 65.0) * M_PI / 180.0;  // above the horizon
+  o.light_direction = {std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                       std::cos(elevation) * std::cos(azimuth)};
+  o.ambient = rng.Uniform(0.12, 0.35);
+  o.diffuse = rng.Uniform(0.55, 0.95);
+  // Dark hair shows relatively stronger highlights; keep them visible but not blown out.
+  o.specular_strength = rng.Uniform(0.08, 0.55);
+  o.specular_exponent = std::exp(rng.Uniform(std::log(30.0), std::log(200.0)));
+  o.specular_shift = rng.Uniform(-0.10, 0.15);
+  o.secondary_strength = rng.Bernoulli(0.7) ? rng.Uniform(0.05, 0.4) : 0.0;
+  o.secondary_exponent = rng.Uniform(8.0, 40.0);
+  o.secondary_shift = rng.Uniform(-0.25, -0.05);
+  o.strand_jitter = rng.Uniform(0.05, 0.25);
+  o.root_darkening = rng.Uniform(0.1, 0.5);
+  o.strand_seed = rng.NextU64();
+  // Skin from light to dark (sRGB), with small variation.
+  const double tone = rng.Uniform();
+  const Eigen::Vector3f light_skin(0.92f, 0.76f, 0.66f), dark_skin(0.36f, 0.24f, 0.18f);
+  o.skin_color = (light_skin + static_cast<float>(tone) * (dark_skin - light_skin));
+  // Backgrounds: a grey level with a small tint.
+  const double grey = rng.Uniform(0.05, 0.9);
+  for (int i = 0; i < 3; ++i) {
+    o.background[i] = static_cast<float>(std::clamp(grey + rng.Uniform(-0.08, 0.08), 0.0, 1.0));
+  }
+  return o;
+}
+
+}  // namespace hairgan

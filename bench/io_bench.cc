@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hairgan/core/file_util.h"
 #include "hairgan/core/random.h"
 #include "hairgan/io/strand_io.h"
 
@@ -54,6 +55,29 @@ void BM_Read(benchmark::State& state, std::string ext) {
   state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
 }
 
+// Baseline: the file system alone, 12 MB (the size of the .data file) written atomically / read
+// back.
+void BM_RawBytes(benchmark::State& state, bool write) {
+  const std::string path = BenchPath(".raw");
+  const std::vector<uint8_t> bytes(12040004, 7);
+  AtomicWrite(path, [&](std::ostream& out) {
+    out.write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  });
+  for (auto _ : state) {
+    if (write) {
+      AtomicWrite(path, [&](std::ostream& out) {
+        out.write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+      });
+    } else {
+      benchmark::DoNotOptimize(ReadFileBytes(path));
+    }
+  }
+  state.counters["MB"] = bytes.size() / 1e6;
+  state.SetBytesProcessed(static_cast<int64_t>(bytes.size()) * state.iterations());
+}
+
+BENCHMARK_CAPTURE(BM_RawBytes, write_baseline, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RawBytes, read_baseline, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Write, data, std::string(".data"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Write, hair, std::string(".hair"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Write, usda, std::string(".usda"), false)->Unit(benchmark::kMillisecond);

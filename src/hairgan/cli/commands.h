@@ -10,5 +10,7 @@
 namespace hairgan::cli {
 
 void AddVersionCommand(CLI::App& app);
+void AddConvertCommand(CLI::App& app);
+void AddInfoCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

@@ -72,17 +72,14 @@ class ByteReader {
 // Appends the little-endian bytes of a value / array to a buffer.
 template <typename T>
 void Append(std::vector<uint8_t>* out, const T& value) {
-  const size_t at = out->size();
-  out->resize(at + sizeof(T));
-  std::memcpy(out->data() + at, &value, sizeof(T));
+  const auto* bytes = reinterpret_cast<const uint8_t*>(&value);
+  out->insert(out->end(), bytes, bytes + sizeof(T));
 }
 
 template <typename T>
 void AppendArray(std::vector<uint8_t>* out, const T* values, size_t count) {
-  if (count == 0) return;
-  const size_t at = out->size();
-  out->resize(at + count * sizeof(T));
-  std::memcpy(out->data() + at, values, count * sizeof(T));
+  const auto* bytes = reinterpret_cast<const uint8_t*>(values);
+  out->insert(out->end(), bytes, bytes + count * sizeof(T));
 }
 
 // Index of the first non-finite value in values[0, count), or -1 when all are finite.

@@ -279,6 +279,13 @@ std::vector<uint8_t> SerializeHairFile(const HairFileContents& c) {
   return out;
 }
 
+LowerCaseHairFrame LowerCaseHairFrameFromName(const std::string& name) {
+  if (name == "neuralhdhair") return LowerCaseHairFrame::kNeuralHdHair;
+  if (name == "model") return LowerCaseHairFrame::kModel;
+  throw InvalidArgument("unknown frame \"" + name +
+                        "\" for lower-case \"hair\" files; known: neuralhdhair, model");
+}
+
 Eigen::Vector3f NeuralHdHairFrameToModel(const Eigen::Vector3f& p) {
   // Inverse of p' = (p − o) / 0.00567194 · 0.01015625 + o' (see the header comment).
   constexpr double kScale = 0.00567194 / 0.01015625;

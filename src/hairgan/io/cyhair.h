@@ -90,6 +90,9 @@ enum class LowerCaseHairFrame {
   kModel,         // already model space: taken as stored
 };
 
+// "neuralhdhair" or "model" (the CLI spelling); InvalidArgument naming the known names otherwise.
+LowerCaseHairFrame LowerCaseHairFrameFromName(const std::string& name);
+
 struct HairFileReadOptions {
   LowerCaseHairFrame lower_case_frame = LowerCaseHairFrame::kNeuralHdHair;
 };

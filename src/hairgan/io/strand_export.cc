@@ -212,7 +212,7 @@ void WritePly(const std::string& path, const HairModel& model, const PlyWriteOpt
   WriteString(path, t);
 }
 
-void WriteObj(const std::string& path, const HairModel& model) {
+void WriteObj(const std::string& path, const HairModel& model, const ObjWriteOptions& options) {
   io_internal::CheckModelForWriting(model, path, 0);
   int64_t curves = 0;
   const int64_t points = DrawnPointCount(model, &curves);
@@ -239,6 +239,17 @@ void WriteObj(const std::string& path, const HairModel& model) {
   int64_t index = 1;
   for (const Strand& s : model.strands) {
     if (s.size() < 2) continue;
+    if (options.segment_lines) {
+      for (size_t i = 0; i + 1 < s.size(); ++i, ++index) {
+        t += "l ";
+        AppendInt(&t, index);
+        t += ' ';
+        AppendInt(&t, index + 1);
+        t += '\n';
+      }
+      ++index;
+      continue;
+    }
     t += 'l';
     for (size_t i = 0; i < s.size(); ++i) {
       t += ' ';

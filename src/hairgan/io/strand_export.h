@@ -46,9 +46,13 @@ struct PlyWriteOptions {
   bool binary = true;  // binary little endian (smaller, faster) or ASCII
 };
 
+struct ObjWriteOptions {
+  bool segment_lines = false;  // one `l a b` line per segment instead of one polyline per strand
+};
+
 void WriteUsda(const std::string& path, const HairModel& model,
                const UsdaWriteOptions& options = {});
 void WritePly(const std::string& path, const HairModel& model, const PlyWriteOptions& options = {});
-void WriteObj(const std::string& path, const HairModel& model);
+void WriteObj(const std::string& path, const HairModel& model, const ObjWriteOptions& options = {});
 
 }  // namespace hairgan

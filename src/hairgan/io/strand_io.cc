@@ -44,7 +44,7 @@ void WriteHairModel(const std::string& path, const HairModel& model,
   if (ext == ".hair") return WriteHairFile(path, model);
   if (ext == ".usda") return WriteUsda(path, model, options.usda);
   if (ext == ".ply") return WritePly(path, model, options.ply);
-  if (ext == ".obj") return WriteObj(path, model);
+  if (ext == ".obj") return WriteObj(path, model, options.obj);
   throw InvalidArgument(path + ": cannot write strands to a file with " + DescribeExtension(ext) +
                         "; writable strand formats: " + Join(WritableStrandExtensions()));
 }

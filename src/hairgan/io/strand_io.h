@@ -29,6 +29,7 @@ struct StrandReadOptions {
 struct StrandWriteOptions {
   UsdaWriteOptions usda;  // `.usda`: widths, colour
   PlyWriteOptions ply;    // `.ply`: binary or ASCII
+  ObjWriteOptions obj;    // `.obj`: polylines or two-index segment lines
 };
 
 // Extensions (with the dot) that ReadHairModel / WriteHairModel accept.

@@ -187,6 +187,17 @@ TEST(CyHair, LowerCaseLabVariantIsConvertedFromTheLabGridFrame) {
   EXPECT_EQ(SerializeHairFile(c), b);
 }
 
+TEST(CyHair, LowerCaseFrameNames) {
+  EXPECT_EQ(LowerCaseHairFrameFromName("neuralhdhair"), LowerCaseHairFrame::kNeuralHdHair);
+  EXPECT_EQ(LowerCaseHairFrameFromName("model"), LowerCaseHairFrame::kModel);
+  EXPECT_THROW(LowerCaseHairFrameFromName("usc"), InvalidArgument);
+  // The lab grid origin maps back to the printed model origin, its far corner to the box top.
+  EXPECT_TRUE(NeuralHdHairFrameToModel({-0.65f, -0.65f, -0.4875f})
+                  .isApprox(Eigen::Vector3f(-0.370396f, 1.22352f, -0.261034f), 1e-6f));
+  EXPECT_NEAR(NeuralHdHairFrameToModel({0.65f, 0.65f, 0.4875f}).y(), 1.22352 + 128 * 0.00567194,
+              1e-5);
+}
+
 TEST(CyHair, HeaderlessLabVariant) {
   std::vector<uint8_t> b(8 + 2 * 3 + 12 * 5);
   Put<uint32_t>(&b, 0, 3);
@@ -538,6 +549,33 @@ TEST(Obj, ParsedBackVerticesAndPolylines) {
   ASSERT_EQ(v.size(), static_cast<size_t>(next - 1));
   EXPECT_EQ(v.front(), drawn.front()->front());
   EXPECT_EQ(v.back(), drawn.back()->back());
+  // Segment lines: the same edges, two indices per line.
+  StrandWriteOptions segments;
+  segments.obj.segment_lines = true;
+  WriteHairModel(path, model, segments);
+  std::istringstream in2(ReadText(path));
+  std::vector<std::pair<int, int>> edges;
+  size_t vertices = 0;
+  while (std::getline(in2, line)) {
+    std::istringstream l(line);
+    std::string tag;
+    l >> tag;
+    vertices += tag == "v";
+    if (tag != "l") continue;
+    int a, b, extra;
+    l >> a >> b;
+    EXPECT_FALSE(l >> extra) << line;
+    edges.emplace_back(a, b);
+  }
+  EXPECT_EQ(vertices, v.size());
+  size_t e = 0;
+  for (const std::vector<int>& polyline : lines) {
+    for (size_t i = 0; i + 1 < polyline.size(); ++i, ++e) {
+      ASSERT_LT(e, edges.size());
+      EXPECT_EQ(edges[e], std::make_pair(polyline[i], polyline[i + 1]));
+    }
+  }
+  EXPECT_EQ(e, edges.size());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <list>
+#include <memory>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -14,59 +18,149 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// A bank of kernel spectra for one padded size P: kernel i flipped and placed in the top-left
-// corner of a P×P plane, transformed with cv::dft (CCS packing). Convolving the padded input with
-// it and cropping at (kernel_size − 1, kernel_size − 1) gives the correlation with kernel i.
-class GaborSpectra {
- public:
-  GaborSpectra(const OrientOptions& options, int padded) : options_(options), padded_(padded) {
-    const int n = options.orientations;
-    const int64_t bytes = int64_t{n} * padded * padded * static_cast<int64_t>(sizeof(float));
-    cached_ = bytes <= options.spectra_cache_bytes;
-    if (cached_) {
-      spectra_.resize(n);
-      ParallelFor(0, n, [&](int64_t i) { spectra_[i] = Compute(static_cast<int>(i)); });
+// Overlap-save tiling: tiles of size × size input pixels overlap by kernel_size − 1 and each yields
+// `valid` × `valid` output pixels.
+struct Tiling {
+  int size = 0, valid = 0, tiles_x = 0, tiles_y = 0;
+};
+
+Tiling ChooseTiling(int width, int height, int kernel_size, int requested) {
+  auto make = [&](int size) {
+    Tiling t;
+    t.size = size;
+    t.valid = size - (kernel_size - 1);
+    t.tiles_x = (width + t.valid - 1) / t.valid;
+    t.tiles_y = (height + t.valid - 1) / t.valid;
+    return t;
+  };
+  if (requested > 0) return make(requested);
+  // Smallest padded area among DFT-friendly sizes up to 320 (larger tiles leave the cache), or one
+  // tile covering the whole image when that is smaller.
+  Tiling best;
+  int64_t best_area = -1;
+  const int largest =
+      std::max(cv::getOptimalDFTSize(std::max(width, height) + kernel_size - 1), 2 * kernel_size);
+  for (int size = 2 * kernel_size; size <= std::min(320, largest); ++size) {
+    if (cv::getOptimalDFTSize(size) != size) continue;
+    const Tiling t = make(size);
+    const int64_t area = int64_t{t.tiles_x} * t.tiles_y * size * size;
+    if (best_area < 0 || area < best_area) {
+      best = t;
+      best_area = area;
     }
   }
-  // The spectrum of kernel i (computed now when not cached).
-  cv::Mat Get(int i) const { return cached_ ? spectra_[i] : Compute(i); }
+  if (best_area < 0) best = make(largest);
+  return best;
+}
 
- private:
-  cv::Mat Compute(int i) const {
-    const int k = options_.kernel_size;
-    const std::vector<float> taps = GaborKernel(options_, kPi * i / options_.orientations);
-    cv::Mat plane = cv::Mat::zeros(padded_, padded_, CV_32F);
+// Spectra of the N kernels for one tile size: kernel i flipped and placed in the top-left corner of
+// a size × size plane, transformed with cv::dft (CCS packing). Convolving a tile with it and
+// reading the result from (kernel_size − 1, kernel_size − 1) on gives the correlation with kernel
+// i.
+std::vector<cv::Mat> ComputeSpectra(const OrientOptions& options, int size) {
+  const int k = options.kernel_size;
+  std::vector<cv::Mat> spectra(options.orientations);
+  ParallelFor(0, options.orientations, [&](int64_t i) {
+    const std::vector<float> taps = GaborKernel(options, kPi * i / options.orientations);
+    cv::Mat plane = cv::Mat::zeros(size, size, CV_32F);
     for (int r = 0; r < k; ++r) {
       for (int c = 0; c < k; ++c) plane.at<float>(k - 1 - r, k - 1 - c) = taps[r * k + c];
     }
-    cv::Mat spectrum;
-    cv::dft(plane, spectrum, 0, k);  // only the first k rows are non-zero
-    return spectrum;
+    cv::dft(plane, spectra[i], 0, k);  // only the first k rows are non-zero
+  });
+  return spectra;
+}
+
+// Process-wide cache of kernel spectra (the estimator is called many times with the same options).
+std::shared_ptr<const std::vector<cv::Mat>> KernelSpectra(const OrientOptions& options, int size) {
+  static std::mutex mutex;
+  static std::list<std::pair<std::string, std::shared_ptr<const std::vector<cv::Mat>>>> cache;
+  char key[256];
+  std::snprintf(key, sizeof(key), "%d %d %.17g %.17g %.17g %.17g %d", options.orientations,
+                options.kernel_size, options.sigma_x, options.sigma_y, options.wavelength,
+                options.phase, size);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = cache.begin(); it != cache.end(); ++it) {
+      if (it->first == key) {
+        cache.splice(cache.begin(), cache, it);
+        return cache.front().second;
+      }
+    }
   }
+  auto spectra = std::make_shared<const std::vector<cv::Mat>>(ComputeSpectra(options, size));
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.emplace_front(key, spectra);
+  if (cache.size() > 4) cache.pop_back();
+  return spectra;
+}
 
-  OrientOptions options_;
-  int padded_;
-  bool cached_ = false;
-  std::vector<cv::Mat> spectra_;
-};
-
-// Responses F_i (raw, before clamping) of the bank to `input` (CV_32F, H×W).
-void FilterBank(const OrientOptions& options, const GaborSpectra& spectra, int padded,
-                const cv::Mat& input, std::vector<cv::Mat>& responses) {
+// One estimation pass on `input` (CV_32F, height × width): per pixel the (refined) argmax angle and
+// the un-normalised V.
+void OrientationPass(const OrientOptions& options, const Tiling& tiling,
+                     const std::vector<cv::Mat>& spectra, const std::vector<float>& bin_distance,
+                     const cv::Mat& input, std::vector<float>& angle,
+                     std::vector<float>& variance) {
+  const int n = options.orientations;
   const int k = options.kernel_size;
   const int half = k / 2;
-  const int h = input.rows, w = input.cols;
-  cv::Mat padded_input;
-  cv::copyMakeBorder(input, padded_input, half, padded - h - half, half, padded - w - half,
+  const int width = input.cols, height = input.rows;
+  cv::Mat padded;
+  cv::copyMakeBorder(input, padded, half, tiling.tiles_y * tiling.valid + k - 1 - height - half,
+                     half, tiling.tiles_x * tiling.valid + k - 1 - width - half,
                      cv::BORDER_REFLECT_101);
-  cv::Mat input_spectrum;
-  cv::dft(padded_input, input_spectrum, 0);
-  responses.resize(options.orientations);
-  ParallelFor(0, options.orientations, [&](int64_t i) {
-    cv::Mat product, out;
-    cv::mulSpectrums(input_spectrum, spectra.Get(static_cast<int>(i)), product, 0);
-    cv::dft(product, out, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT, h + k - 1);
-    responses[i] = out(cv::Rect(k - 1, k - 1, w, h)).clone();
+  const double bin = kPi / n;
+  // Round-robin over tiles per worker, so that each worker reuses its buffers (no page faults).
+  const int64_t tiles = int64_t{tiling.tiles_x} * tiling.tiles_y;
+  const int64_t workers = std::min<int64_t>(ThreadCount(), tiles);
+  ParallelFor(0, workers, [&](int64_t worker) {
+    cv::Mat tile, tile_spectrum, product;
+    std::vector<cv::Mat> responses(n);
+    std::vector<const float*> rows(n);
+    for (int64_t t = worker; t < tiles; t += workers) {
+      const int x0 = static_cast<int>(t % tiling.tiles_x) * tiling.valid;
+      const int y0 = static_cast<int>(t / tiling.tiles_x) * tiling.valid;
+      const int valid_w = std::min(tiling.valid, width - x0);
+      const int valid_h = std::min(tiling.valid, height - y0);
+      padded(cv::Rect(x0, y0, tiling.size, tiling.size)).copyTo(tile);
+      cv::dft(tile, tile_spectrum, 0);
+      for (int i = 0; i < n; ++i) {
+        cv::mulSpectrums(tile_spectrum, spectra[i], product, 0);
+        cv::dft(product, responses[i], cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT,
+                k - 1 + valid_h);
+      }
+      for (int v = 0; v < valid_h; ++v) {
+        for (int i = 0; i < n; ++i) rows[i] = responses[i].ptr<float>(k - 1 + v) + (k - 1);
+        for (int u = 0; u < valid_w; ++u) {
+          int best = 0;
+          float best_response = rows[0][u];
+          for (int i = 1; i < n; ++i) {
+            if (rows[i][u] > best_response) {
+              best_response = rows[i][u];
+              best = i;
+            }
+          }
+          const float f_max = std::max(best_response, 0.0f);
+          const float* distance = &bin_distance[static_cast<size_t>(best) * n];
+          float sum = 0;
+          for (int i = 0; i < n; ++i) {
+            const float diff = std::max(rows[i][u], 0.0f) - f_max;
+            sum += distance[i] * diff * diff;
+          }
+          double theta = best * bin;
+          if (options.refine_peak) {
+            const double left = rows[(best + n - 1) % n][u], right = rows[(best + 1) % n][u];
+            const double curvature = left - 2.0 * best_response + right;
+            if (curvature < 0)
+              theta += std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5) * bin;
+          }
+          theta = std::fmod(theta + kPi, kPi);
+          const size_t index = static_cast<size_t>(y0 + v) * width + x0 + u;
+          angle[index] = static_cast<float>(theta >= kPi ? 0.0 : theta);
+          variance[index] = std::sqrt(sum);
+        }
+      }
+    }
   });
 }
 
@@ -85,7 +179,9 @@ void OrientOptions::Check() const {
                 "orient: iterations must be in [1, 10], got " + std::to_string(iterations));
   CheckArgument(confidence_low >= 0 && confidence_low < confidence_high && confidence_high <= 1,
                 "orient: need 0 <= confidence_low < confidence_high <= 1");
-  CheckArgument(spectra_cache_bytes >= 0, "orient: spectra_cache_bytes must be >= 0");
+  CheckArgument(
+      tile_size == 0 || (tile_size >= 2 * kernel_size && tile_size <= 4096),
+      "orient: tile_size must be 0 or in [2 kernel_size, 4096], got " + std::to_string(tile_size));
 }
 
 double UndirectedAngleDifference(double theta_a, double theta_b) {
@@ -157,8 +253,8 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
                    cv::BORDER_REFLECT_101);
   cv::Mat input = fine - coarse;
 
-  const int padded = cv::getOptimalDFTSize(std::max(width, height) + k - 1);
-  const GaborSpectra spectra(options, padded);
+  const Tiling tiling = ChooseTiling(width, height, k, options.tile_size);
+  const std::shared_ptr<const std::vector<cv::Mat>> spectra = KernelSpectra(options, tiling.size);
 
   // Angular distance between bins, in radians.
   std::vector<float> bin_distance(static_cast<size_t>(n) * n);
@@ -176,44 +272,8 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
   field.confidence.assign(pixels, 0.0f);
   std::vector<float> variance(pixels);
   OrientationField best = field;
-  std::vector<cv::Mat> responses;
-  const double bin = kPi / n;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    FilterBank(options, spectra, padded, input, responses);
-    ParallelFor(0, height, [&](int64_t v) {
-      std::vector<const float*> rows(n);
-      for (int i = 0; i < n; ++i) rows[i] = responses[i].ptr<float>(static_cast<int>(v));
-      for (int u = 0; u < width; ++u) {
-        int best = 0;
-        float best_response = rows[0][u];
-        for (int i = 1; i < n; ++i) {
-          if (rows[i][u] > best_response) {
-            best_response = rows[i][u];
-            best = i;
-          }
-        }
-        const float f_max = std::max(best_response, 0.0f);
-        const float* distance = &bin_distance[static_cast<size_t>(best) * n];
-        double sum = 0;
-        for (int i = 0; i < n; ++i) {
-          const float diff = std::max(rows[i][u], 0.0f) - f_max;
-          sum += distance[i] * diff * diff;
-        }
-        double theta = best * bin;
-        if (options.refine_peak) {
-          const double left = rows[(best + n - 1) % n][u], right = rows[(best + 1) % n][u];
-          const double curvature = left - 2.0 * best_response + right;
-          if (curvature < 0) {
-            const double offset = std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
-            theta += offset * bin;
-          }
-        }
-        theta = std::fmod(theta + kPi, kPi);
-        const size_t index = static_cast<size_t>(v) * width + u;
-        field.angle[index] = static_cast<float>(theta >= kPi ? 0.0 : theta);
-        variance[index] = static_cast<float>(std::sqrt(sum));
-      }
-    });
+    OrientationPass(options, tiling, *spectra, bin_distance, input, field.angle, variance);
     float max_variance = 0.0f;
     for (size_t i = 0; i < pixels; ++i) {
       if (mask.empty() || mask[i]) max_variance = std::max(max_variance, variance[i]);

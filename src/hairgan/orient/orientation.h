@@ -29,18 +29,20 @@
 // and b = offset·t (along the strand, t = (cos θ_i, sin θ_i)); then
 //   k_i = exp(−½ (a²/σx² + b²/σy²)) · cos(2π a/λ + phase),
 // so the stripes of the kernel run along θ_i: it responds most to strands of orientation θ_i.
-// Filtering is correlation (like cv::filter2D) with mirrored borders, computed with one forward DFT
-// of the padded input and one inverse DFT per orientation (OpenCV's real DFT), in parallel over
-// orientations (core ParallelFor, --threads).
+// Filtering is correlation (like cv::filter2D) with mirrored borders, computed by overlap-save FFT
+// convolution on tiles of T × T pixels (T chosen to minimise the padded area, at most 320, or
+// tile_size): each tile is transformed once (OpenCV's real DFT), multiplied by the N cached kernel
+// spectra and transformed back; the argmax and V of the tile's valid part are computed while its N
+// responses are still in cache. Tiles run in parallel (core ParallelFor, --threads). Kernel spectra
+// are cached process-wide per (options, T), at most 4 sets.
 //
 // Sub-bin refinement (refine_peak, on by default; an addition to the authors' method): a parabola
 // through the raw responses of bins m−1, m, m+1 (circular) moves θ* by at most half a bin; it
 // removes the quantisation error of π/(2N) (2.8° for N = 32). With refine_peak = false θ* = θ_m
 // exactly.
 //
-// Memory: N response planes of W·H floats are held at once (N = 32 at 1024²: 128 MiB; N = 180:
-// 720 MiB), plus the kernel spectra when they fit in spectra_cache_bytes (else they are recomputed
-// in every iteration).
+// Memory: per worker thread N responses of one tile (N·T²·4 bytes: 10 MiB for N = 32, T = 288),
+// plus a few W·H float planes.
 #pragma once
 
 #include <cstdint>
@@ -79,8 +81,8 @@ struct OrientOptions {
   bool keep_best_iteration = false;
   // Refine the argmax to sub-bin precision with a parabola (see the header comment).
   bool refine_peak = true;
-  // Kernel spectra are kept for all iterations when they take at most this many bytes.
-  int64_t spectra_cache_bytes = int64_t{512} << 20;
+  // FFT tile size in pixels (0 = automatic; else ≥ 2·kernel_size, ≤ 4096).
+  int tile_size = 0;
 
   // Throws InvalidArgument naming the field when a value is out of range.
   void Check() const;

@@ -69,7 +69,8 @@ void BM_Filter2DBank(benchmark::State& state) {
 
 void Sizes(benchmark::internal::Benchmark* b) {
   b->Args({512, 3})->Args({1024, 3})->Args({1024, 1});
-  b->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime()->Unit(benchmark::kMillisecond);
+  b->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime()->MeasureProcessCPUTime();
+  b->Unit(benchmark::kMillisecond);
 }
 
 BENCHMARK(BM_EstimateOrientation)->Apply(Sizes);

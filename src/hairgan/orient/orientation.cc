@@ -53,32 +53,81 @@ Tiling ChooseTiling(int width, int height, int kernel_size, int requested) {
   return best;
 }
 
-// Spectra of the N kernels for one tile size: kernel i flipped and placed in the top-left corner of
-// a size × size plane, transformed with cv::dft (CCS packing). Convolving a tile with it and
-// reading the result from (kernel_size − 1, kernel_size − 1) on gives the correlation with kernel
-// i.
-std::vector<cv::Mat> ComputeSpectra(const OrientOptions& options, int size) {
+// The filter bank as r basis kernels: the N × k² matrix of kernel taps is factored by SVD,
+// K = U·S·Vᵀ, and truncated to the r leading singular vectors whose dropped energy is at most
+// basis_tolerance (relative): F_i = Σ_j coefficients[i·r + j] · (basis_j ⋆ input). With
+// basis_tolerance = 0 or r ≥ N the N kernels themselves are used (coefficients = identity).
+// Spectra: basis kernel j flipped and placed in the top-left corner of a size × size plane,
+// transformed with cv::dft (CCS packing); convolving a tile with it and reading the result from
+// (k − 1, k − 1) on gives the correlation with basis kernel j.
+struct FilterBank {
+  int basis = 0;
+  std::vector<float> coefficients;  // [N · basis]
+  std::vector<cv::Mat> spectra;     // [basis]
+};
+
+FilterBank ComputeBank(const OrientOptions& options, int size) {
   const int k = options.kernel_size;
-  std::vector<cv::Mat> spectra(options.orientations);
-  ParallelFor(0, options.orientations, [&](int64_t i) {
-    const std::vector<float> taps = GaborKernel(options, kPi * i / options.orientations);
+  const int n = options.orientations;
+  const int taps = k * k;
+  cv::Mat kernels(n, taps, CV_64F);
+  for (int i = 0; i < n; ++i) {
+    const std::vector<float> t = GaborKernel(options, kPi * i / n);
+    for (int j = 0; j < taps; ++j) kernels.at<double>(i, j) = t[j];
+  }
+  FilterBank bank;
+  cv::Mat basis_taps;  // [basis, taps]
+  if (options.basis_tolerance > 0) {
+    cv::Mat w, u, vt;
+    cv::SVD::compute(kernels, w, u, vt);
+    double total = 0;
+    for (int j = 0; j < w.rows; ++j) total += w.at<double>(j) * w.at<double>(j);
+    double dropped = total;
+    int r = 0;
+    while (r < w.rows && dropped > options.basis_tolerance * total) {
+      dropped -= w.at<double>(r) * w.at<double>(r);
+      ++r;
+    }
+    if (r < n) {
+      bank.basis = std::max(r, 1);
+      basis_taps = vt.rowRange(0, bank.basis).clone();
+      bank.coefficients.resize(static_cast<size_t>(n) * bank.basis);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < bank.basis; ++j) {
+          bank.coefficients[i * bank.basis + j] =
+              static_cast<float>(u.at<double>(i, j) * w.at<double>(j));
+        }
+      }
+    }
+  }
+  if (bank.basis == 0) {  // the kernels themselves
+    bank.basis = n;
+    basis_taps = kernels;
+    bank.coefficients.assign(static_cast<size_t>(n) * n, 0.0f);
+    for (int i = 0; i < n; ++i) bank.coefficients[i * n + i] = 1.0f;
+  }
+  bank.spectra.resize(bank.basis);
+  ParallelFor(0, bank.basis, [&](int64_t j) {
     cv::Mat plane = cv::Mat::zeros(size, size, CV_32F);
     for (int r = 0; r < k; ++r) {
-      for (int c = 0; c < k; ++c) plane.at<float>(k - 1 - r, k - 1 - c) = taps[r * k + c];
+      for (int c = 0; c < k; ++c) {
+        plane.at<float>(k - 1 - r, k - 1 - c) =
+            static_cast<float>(basis_taps.at<double>(static_cast<int>(j), r * k + c));
+      }
     }
-    cv::dft(plane, spectra[i], 0, k);  // only the first k rows are non-zero
+    cv::dft(plane, bank.spectra[j], 0, k);  // only the first k rows are non-zero
   });
-  return spectra;
+  return bank;
 }
 
-// Process-wide cache of kernel spectra (the estimator is called many times with the same options).
-std::shared_ptr<const std::vector<cv::Mat>> KernelSpectra(const OrientOptions& options, int size) {
+// Process-wide cache of filter banks (the estimator is called many times with the same options).
+std::shared_ptr<const FilterBank> CachedBank(const OrientOptions& options, int size) {
   static std::mutex mutex;
-  static std::list<std::pair<std::string, std::shared_ptr<const std::vector<cv::Mat>>>> cache;
+  static std::list<std::pair<std::string, std::shared_ptr<const FilterBank>>> cache;
   char key[256];
-  std::snprintf(key, sizeof(key), "%d %d %.17g %.17g %.17g %.17g %d", options.orientations,
+  std::snprintf(key, sizeof(key), "%d %d %.17g %.17g %.17g %.17g %.17g %d", options.orientations,
                 options.kernel_size, options.sigma_x, options.sigma_y, options.wavelength,
-                options.phase, size);
+                options.phase, options.basis_tolerance, size);
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (auto it = cache.begin(); it != cache.end(); ++it) {
@@ -88,17 +137,16 @@ std::shared_ptr<const std::vector<cv::Mat>> KernelSpectra(const OrientOptions& o
       }
     }
   }
-  auto spectra = std::make_shared<const std::vector<cv::Mat>>(ComputeSpectra(options, size));
+  auto bank = std::make_shared<const FilterBank>(ComputeBank(options, size));
   std::lock_guard<std::mutex> lock(mutex);
-  cache.emplace_front(key, spectra);
+  cache.emplace_front(key, bank);
   if (cache.size() > 4) cache.pop_back();
-  return spectra;
+  return bank;
 }
 
 // One estimation pass on `input` (CV_32F, height × width): per pixel the (refined) argmax angle and
 // the un-normalised V.
-void OrientationPass(const OrientOptions& options, const Tiling& tiling,
-                     const std::vector<cv::Mat>& spectra, const std::vector<float>& bin_distance,
+void OrientationPass(const OrientOptions& options, const Tiling& tiling, const FilterBank& bank,
                      const cv::Mat& input, std::vector<float>& angle,
                      std::vector<float>& variance) {
   const int n = options.orientations;
@@ -115,8 +163,13 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling,
   const int64_t workers = std::min<int64_t>(ThreadCount(), tiles);
   ParallelFor(0, workers, [&](int64_t worker) {
     cv::Mat tile, tile_spectrum, product;
-    std::vector<cv::Mat> responses(n);
-    std::vector<const float*> rows(n);
+    const int r = bank.basis;
+    const bool direct = r == n;  // coefficients = identity: read the responses directly
+    std::vector<cv::Mat> responses(r);
+    std::vector<float> combined(direct ? 0 : static_cast<size_t>(n) * tiling.valid);
+    std::vector<const float*> rows(n), basis_rows(r);
+    std::vector<float> best_value(tiling.valid), sum(tiling.valid);
+    std::vector<int> best_index(tiling.valid);
     for (int64_t t = worker; t < tiles; t += workers) {
       const int x0 = static_cast<int>(t % tiling.tiles_x) * tiling.valid;
       const int y0 = static_cast<int>(t / tiling.tiles_x) * tiling.valid;
@@ -124,40 +177,70 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling,
       const int valid_h = std::min(tiling.valid, height - y0);
       padded(cv::Rect(x0, y0, tiling.size, tiling.size)).copyTo(tile);
       cv::dft(tile, tile_spectrum, 0);
-      for (int i = 0; i < n; ++i) {
-        cv::mulSpectrums(tile_spectrum, spectra[i], product, 0);
-        cv::dft(product, responses[i], cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT,
+      for (int j = 0; j < r; ++j) {
+        cv::mulSpectrums(tile_spectrum, bank.spectra[j], product, 0);
+        cv::dft(product, responses[j], cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT,
                 k - 1 + valid_h);
       }
       for (int v = 0; v < valid_h; ++v) {
-        for (int i = 0; i < n; ++i) rows[i] = responses[i].ptr<float>(k - 1 + v) + (k - 1);
-        for (int u = 0; u < valid_w; ++u) {
-          int best = 0;
-          float best_response = rows[0][u];
-          for (int i = 1; i < n; ++i) {
-            if (rows[i][u] > best_response) {
-              best_response = rows[i][u];
-              best = i;
-            }
-          }
-          const float f_max = std::max(best_response, 0.0f);
-          const float* distance = &bin_distance[static_cast<size_t>(best) * n];
-          float sum = 0;
+        for (int j = 0; j < r; ++j) basis_rows[j] = responses[j].ptr<float>(k - 1 + v) + (k - 1);
+        if (direct) {
+          for (int i = 0; i < n; ++i) rows[i] = basis_rows[i];
+        } else {
+          // F_i = Σ_j c_ij B_j on this row.
           for (int i = 0; i < n; ++i) {
-            const float diff = std::max(rows[i][u], 0.0f) - f_max;
-            sum += distance[i] * diff * diff;
+            float* out = &combined[static_cast<size_t>(i) * tiling.valid];
+            const float* c = &bank.coefficients[static_cast<size_t>(i) * r];
+            for (int u = 0; u < valid_w; ++u) out[u] = c[0] * basis_rows[0][u];
+            for (int j = 1; j < r; ++j) {
+              const float cj = c[j];
+              const float* b = basis_rows[j];
+              for (int u = 0; u < valid_w; ++u) out[u] += cj * b[u];
+            }
+            rows[i] = out;
           }
+        }
+        // Row-wise (vectorisable over u): argmax, then V² = Σ_i d(i, best)·(max(F_i, 0) − F_max)²
+        // with the bin distance d = min(|i − best|, n − |i − best|)·π/n.
+        for (int u = 0; u < valid_w; ++u) {
+          best_value[u] = rows[0][u];
+          best_index[u] = 0;
+        }
+        for (int i = 1; i < n; ++i) {
+          const float* f = rows[i];
+          for (int u = 0; u < valid_w; ++u) {
+            const bool larger = f[u] > best_value[u];
+            best_value[u] = larger ? f[u] : best_value[u];
+            best_index[u] = larger ? i : best_index[u];
+          }
+        }
+        for (int u = 0; u < valid_w; ++u) sum[u] = 0.0f;
+        for (int i = 0; i < n; ++i) {
+          const float* f = rows[i];
+          for (int u = 0; u < valid_w; ++u) {
+            const int d = std::abs(i - best_index[u]);
+            const float distance = static_cast<float>(std::min(d, n - d));
+            const float diff = std::max(f[u], 0.0f) - std::max(best_value[u], 0.0f);
+            sum[u] += distance * diff * diff;
+          }
+        }
+        const float bin_f = static_cast<float>(bin);
+        for (int u = 0; u < valid_w; ++u) {
+          const int best = best_index[u];
           double theta = best * bin;
           if (options.refine_peak) {
-            const double left = rows[(best + n - 1) % n][u], right = rows[(best + 1) % n][u];
-            const double curvature = left - 2.0 * best_response + right;
-            if (curvature < 0)
+            const double left = rows[best == 0 ? n - 1 : best - 1][u];
+            const double right = rows[best == n - 1 ? 0 : best + 1][u];
+            const double curvature = left - 2.0 * best_value[u] + right;
+            if (curvature < 0) {
               theta += std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5) * bin;
+            }
           }
-          theta = std::fmod(theta + kPi, kPi);
+          if (theta < 0) theta += kPi;
+          if (theta >= kPi) theta -= kPi;
           const size_t index = static_cast<size_t>(y0 + v) * width + x0 + u;
           angle[index] = static_cast<float>(theta >= kPi ? 0.0 : theta);
-          variance[index] = std::sqrt(sum);
+          variance[index] = std::sqrt(sum[u] * bin_f);
         }
       }
     }
@@ -241,7 +324,6 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
   CheckArgument(mask.empty() || mask.size() == pixels,
                 "EstimateOrientation: mask has " + std::to_string(mask.size()) +
                     " values, expected " + std::to_string(pixels));
-  const int n = options.orientations;
   const int k = options.kernel_size;
 
   // DoG pre-filter.
@@ -254,16 +336,7 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
   cv::Mat input = fine - coarse;
 
   const Tiling tiling = ChooseTiling(width, height, k, options.tile_size);
-  const std::shared_ptr<const std::vector<cv::Mat>> spectra = KernelSpectra(options, tiling.size);
-
-  // Angular distance between bins, in radians.
-  std::vector<float> bin_distance(static_cast<size_t>(n) * n);
-  for (int a = 0; a < n; ++a) {
-    for (int b = 0; b < n; ++b) {
-      bin_distance[a * n + b] =
-          static_cast<float>(UndirectedAngleDifference(kPi * a / n, kPi * b / n));
-    }
-  }
+  const std::shared_ptr<const FilterBank> bank = CachedBank(options, tiling.size);
 
   OrientationField field;
   field.width = width;
@@ -273,7 +346,7 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
   std::vector<float> variance(pixels);
   OrientationField best = field;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    OrientationPass(options, tiling, *spectra, bin_distance, input, field.angle, variance);
+    OrientationPass(options, tiling, *bank, input, field.angle, variance);
     float max_variance = 0.0f;
     for (size_t i = 0; i < pixels; ++i) {
       if (mask.empty() || mask[i]) max_variance = std::max(max_variance, variance[i]);

@@ -3,6 +3,7 @@
 // Each AddXxxCommand registers a CLI11 subcommand whose flags map one to one onto the fields of the
 // stage's options struct, and whose callback calls the tested library function. Callbacks throw
 // hairgan::Error on failure; main() prints the message and exits 1 (2 for a usage error).
+// A command is built only when the layers it needs are (cli/CMakeLists.txt, hairgan_command).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,5 +13,7 @@ namespace hairgan::cli {
 void AddVersionCommand(CLI::App& app);
 void AddConvertCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
+void AddOrientCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

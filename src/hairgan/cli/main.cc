@@ -14,8 +14,18 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "Worker threads (0 = all cores)")->default_val(0);
   app.parse_complete_callback([&]() { hairgan::SetThreadCount(threads); });
   hairgan::cli::AddVersionCommand(app);
+#if HAIRGAN_COMMAND_CONVERT
   hairgan::cli::AddConvertCommand(app);
+#endif
+#if HAIRGAN_COMMAND_INFO
   hairgan::cli::AddInfoCommand(app);
+#endif
+#if HAIRGAN_COMMAND_RENDER
+  hairgan::cli::AddRenderCommand(app);
+#endif
+#if HAIRGAN_COMMAND_ORIENT
+  hairgan::cli::AddOrientCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

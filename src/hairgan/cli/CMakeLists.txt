@@ -12,6 +12,8 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hairgan/cli/ve
 
 set(HAIRGAN_CLI_SOURCES main.cc version_command.cc)
 set(HAIRGAN_CLI_LIBS hairgan_core CLI11::CLI11)
+list(APPEND HAIRGAN_CLI_SOURCES render_command.cc)  # render
+list(APPEND HAIRGAN_CLI_LIBS hairgan_render hairgan_io)  # render
 
 add_executable(hairgan ${HAIRGAN_CLI_SOURCES})
 target_include_directories(hairgan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

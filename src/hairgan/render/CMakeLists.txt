@@ -10,6 +10,9 @@ endif()
 add_library(hairgan_render ${HAIRGAN_RENDER_SOURCES})
 target_include_directories(hairgan_render PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_render PUBLIC ${HAIRGAN_RENDER_LIBS})
+if(TARGET hairgan_bust)
+  target_compile_definitions(hairgan_render PUBLIC HAIRGAN_RENDER_WITH_BUST=1)
+endif()
 
 set(HAIRGAN_RENDER_TEST_SOURCES render_test.cc views_test.cc contact_sheet_test.cc)
 hairgan_add_test(hairgan_render_test

@@ -18,13 +18,17 @@ namespace {
 constexpr int kTile = 32;  // hair pass works on kTile × kTile pixel tiles
 constexpr float kNoDepth = -std::numeric_limits<float>::infinity();
 
-// One projected piece of a strand segment.
+// One projected piece of a strand segment (32 bytes: a 10k × 100 model makes ~1M of them).
 struct Piece {
-  float u0, v0, u1, v1;  // continuous pixel coordinates of the ends
-  float z0, z1;          // model-space z of the ends
-  float r, g, b;         // linear colour
-  float dx, dy;          // unit growth direction, model axes (x right, y up)
+  float u0, v0;     // continuous pixel coordinates of the first end
+  float eu, ev;     // second end − first end, px (computed in double: the direction is exact)
+  float z0, z1;     // model-space z of the ends
+  uint16_t rgb[3];  // linear colour, clamped to [0, 1], × 65535
+  uint16_t unused;
 };
+static_assert(sizeof(Piece) == 32, "Piece should stay small");
+
+constexpr float kColorScale = 65535.0f;
 
 std::string Range(const char* field, double value, const char* range) {
   return std::string("RenderOptions.") + field + " = " + std::to_string(value) + " is outside " +
@@ -103,22 +107,22 @@ struct HairShading {
   }
 };
 
-// The bust pass: front-most bust depth and shaded linear colour per pixel.
+// The bust pass: front-most bust depth and interpolated normal per pixel (empty without a mesh).
 struct BustLayer {
-  std::vector<float> z;      // S·S, kNoDepth where the bust is not seen
-  std::vector<float> color;  // S·S·3 linear RGB (background where no bust is seen)
+  std::vector<float> z;        // S·S, kNoDepth where the bust is not seen
+  std::vector<float> normals;  // S·S·3, unnormalised
+  bool Seen(size_t i) const { return !z.empty() && z[i] != kNoDepth; }
 };
 
 BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
   const int s = o.size;
   const size_t n_pixels = static_cast<size_t>(s) * s;
   BustLayer layer;
-  layer.z.assign(n_pixels, kNoDepth);
-  layer.color.resize(n_pixels * 3);
-  std::vector<float> normals;  // S·S·3, interpolated vertex normal of the winning fragment
   const ImageCamera camera(s);
   if (mesh != nullptr && !mesh->faces.empty()) {
-    normals.assign(n_pixels * 3, 0.0f);
+    layer.z.assign(n_pixels, kNoDepth);
+    layer.normals.assign(n_pixels * 3, 0.0f);
+    std::vector<float>& normals = layer.normals;
     const size_t nv = mesh->vertices.size();
     std::vector<Eigen::Vector3f> projected(nv);
     std::vector<Eigen::Vector3f> vertex_normals(nv, Eigen::Vector3f::Zero());
@@ -189,22 +193,6 @@ BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
       }
     });
   }
-  const Eigen::Vector3f background = ToLinear(o.background);
-  const Eigen::Vector3f skin = ToLinear(o.skin_color);
-  const Eigen::Vector3f light = o.light_direction.normalized().cast<float>();
-  ParallelFor(0, s, [&](int64_t v) {
-    for (int u = 0; u < s; ++u) {
-      const size_t i = static_cast<size_t>(v) * s + u;
-      Eigen::Vector3f c = background;
-      if (o.draw_bust && layer.z[i] != kNoDepth) {
-        Eigen::Vector3f n(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
-        if (n.squaredNorm() > 0) n.normalize();
-        const float lambert = std::max(0.0f, n.dot(light));
-        c = skin * static_cast<float>(o.skin_ambient + (1.0 - o.skin_ambient) * lambert);
-      }
-      for (int k = 0; k < 3; ++k) layer.color[i * 3 + k] = c[k];
-    }
-  });
   return layer;
 }
 
@@ -246,7 +234,6 @@ std::vector<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
       const int64_t count = piece_count(strand[k - 1], strand[k]);
       if (count > 0) {
         const Eigen::Vector3d t = (b - a) / seg_len;
-        const Eigen::Vector2d d2 = Eigen::Vector2d(b.x() - a.x(), b.y() - a.y()).normalized();
         for (int64_t j = 0; j < count; ++j) {
           const double f0 = static_cast<double>(j) / count;
           const double f1 = static_cast<double>(j + 1) / count;
@@ -256,19 +243,19 @@ std::vector<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
           const double root = 1.0 - o.root_darkening * std::max(0.0, 1.0 - along / o.root_fade);
           const Eigen::Vector3f c = shading.Shade(t, 0.5 * (p0 + p1), jitter * root);
           const Eigen::Vector2d uv0 = camera.PointToPixel(p0);
-          const Eigen::Vector2d uv1 = camera.PointToPixel(p1);
+          const Eigen::Vector2d e = camera.PointToPixel(p1) - uv0;
           Piece& piece = *out++;
           piece.u0 = static_cast<float>(uv0.x());
           piece.v0 = static_cast<float>(uv0.y());
-          piece.u1 = static_cast<float>(uv1.x());
-          piece.v1 = static_cast<float>(uv1.y());
+          piece.eu = static_cast<float>(e.x());
+          piece.ev = static_cast<float>(e.y());
           piece.z0 = static_cast<float>(p0.z());
           piece.z1 = static_cast<float>(p1.z());
-          piece.r = c[0];
-          piece.g = c[1];
-          piece.b = c[2];
-          piece.dx = static_cast<float>(d2.x());
-          piece.dy = static_cast<float>(d2.y());
+          for (int k = 0; k < 3; ++k) {
+            piece.rgb[k] =
+                static_cast<uint16_t>(std::lround(std::clamp(c[k], 0.0f, 1.0f) * kColorScale));
+          }
+          piece.unused = 0;
         }
       }
       arc += seg_len;
@@ -308,11 +295,93 @@ struct StripCoverage {
   float operator()(float d) const { return Cdf(d + h) - Cdf(d - h); }
 };
 
+// Coarse map of the front-most visible hair depth: cells of `cell` × `cell` pixels, the maximum
+// z of piece ends and midpoints falling in each cell (those hidden by the bust skipped), smoothed
+// by a 3 × 3 average over the cells that hold hair. kNoDepth where a cell and its neighbours hold
+// none.
+struct FrontDepthGrid {
+  int cell = 1, n = 0;   // cell size in px, cells per side
+  std::vector<float> z;  // n × n, row-major
+
+  // Front depth at the centre of pixel (x, y), bilinear between cell centres over the cells that
+  // hold hair; kNoDepth when none of the four does.
+  float At(int x, int y) const {
+    const float gx = (x + 0.5f) / cell - 0.5f, gy = (y + 0.5f) / cell - 0.5f;
+    const int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
+    const float fx = gx - ix, fy = gy - iy;
+    float sum = 0, weight = 0;
+    for (int dy = 0; dy <= 1; ++dy) {
+      for (int dx = 0; dx <= 1; ++dx) {
+        const int cx = std::clamp(ix + dx, 0, n - 1), cy = std::clamp(iy + dy, 0, n - 1);
+        const float value = z[static_cast<size_t>(cy) * n + cx];
+        if (value == kNoDepth) continue;
+        const float w = (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) + 1e-6f;
+        sum += w * value;
+        weight += w;
+      }
+    }
+    return weight > 0 ? sum / weight : kNoDepth;
+  }
+};
+
+FrontDepthGrid MakeFrontDepthGrid(const std::vector<Piece>& pieces, int size, const BustLayer& bust,
+                                  bool occlude, float bias) {
+  FrontDepthGrid grid;
+  grid.cell = std::max(1, static_cast<int>(std::lround(size / 128.0)));
+  grid.n = (size + grid.cell - 1) / grid.cell;
+  const size_t cells = static_cast<size_t>(grid.n) * grid.n;
+  const int64_t n_pieces = static_cast<int64_t>(pieces.size());
+  const int64_t n_chunks = std::clamp<int64_t>(n_pieces / 16384, 1, 16);
+  std::vector<float> partial(cells * n_chunks, kNoDepth);
+  ParallelFor(0, n_chunks, [&](int64_t c) {
+    float* z = partial.data() + cells * c;
+    for (int64_t i = n_pieces * c / n_chunks; i < n_pieces * (c + 1) / n_chunks; ++i) {
+      const Piece& p = pieces[i];
+      for (const float f : {0.0f, 0.5f, 1.0f}) {
+        const float u = p.u0 + f * p.eu, v = p.v0 + f * p.ev;
+        if (!(u >= 0 && v >= 0 && u < size && v < size)) continue;
+        const int x = static_cast<int>(u), y = static_cast<int>(v);
+        const float pz = p.z0 + f * (p.z1 - p.z0);
+        if (occlude && bust.Seen(static_cast<size_t>(y) * size + x) &&
+            pz < bust.z[static_cast<size_t>(y) * size + x] - bias) {
+          continue;
+        }
+        float& cell = z[static_cast<size_t>(y / grid.cell) * grid.n + x / grid.cell];
+        cell = std::max(cell, pz);
+      }
+    }
+  });
+  std::vector<float> merged(partial.begin(), partial.begin() + cells);
+  for (int64_t c = 1; c < n_chunks; ++c) {
+    for (size_t k = 0; k < cells; ++k) merged[k] = std::max(merged[k], partial[cells * c + k]);
+  }
+  grid.z.assign(cells, kNoDepth);
+  for (int y = 0; y < grid.n; ++y) {
+    for (int x = 0; x < grid.n; ++x) {
+      float sum = 0;
+      int count = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int cx = x + dx, cy = y + dy;
+          if (cx < 0 || cy < 0 || cx >= grid.n || cy >= grid.n) continue;
+          const float value = merged[static_cast<size_t>(cy) * grid.n + cx];
+          if (value == kNoDepth) continue;
+          sum += value;
+          ++count;
+        }
+      }
+      if (count > 0) grid.z[static_cast<size_t>(y) * grid.n + x] = sum / count;
+    }
+  }
+  return grid;
+}
+
 // Pixel bounds [x0, x1] × [y0, y1] (inclusive) a piece may touch; false when none in the image.
 bool PieceBounds(const Piece& p, float reach, int size, int* x0, int* x1, int* y0, int* y1) {
   // Pixel x is touched when |x + 0.5 − u| < reach for some u of the piece.
-  const float umin = std::min(p.u0, p.u1) - reach, umax = std::max(p.u0, p.u1) + reach;
-  const float vmin = std::min(p.v0, p.v1) - reach, vmax = std::max(p.v0, p.v1) + reach;
+  const float u1 = p.u0 + p.eu, v1 = p.v0 + p.ev;
+  const float umin = std::min(p.u0, u1) - reach, umax = std::max(p.u0, u1) + reach;
+  const float vmin = std::min(p.v0, v1) - reach, vmax = std::max(p.v0, v1) + reach;
   if (!(umax > 0.0f && vmax > 0.0f && umin < size && vmin < size)) return false;
   *x0 = std::max(0, static_cast<int>(std::floor(umin - 0.5f)));
   *x1 = std::min(size - 1, static_cast<int>(std::ceil(umax - 0.5f)));
@@ -343,6 +412,8 @@ void RenderOptions::Check() const {
   CheckArgument(light_direction.allFinite() && light_direction.norm() > 1e-9,
                 "RenderOptions.light_direction must be a finite non-zero vector");
   CheckArgument(head_center.allFinite(), "RenderOptions.head_center must be finite");
+  CheckIn("depth_darkening", depth_darkening, 0, 1, "[0, 1]");
+  CheckIn("depth_darkening_scale", depth_darkening_scale, 1e-6, 1, "(0, 1]");
   CheckIn("bust_depth_bias", bust_depth_bias, 0, 0.05, "[0, 0.05]");
   CheckColor("skin_color", skin_color);
   CheckIn("skin_ambient", skin_ambient, 0, 2, "[0, 2]");
@@ -427,6 +498,15 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
   const float inv_depth = static_cast<float>(1.0 / ModelBox::Size().z());
   const float bias = static_cast<float>(options.bust_depth_bias);
   const bool occlude = options.bust_occludes;
+  const Eigen::Vector3f background = ToLinear(options.background);
+  const Eigen::Vector3f skin = ToLinear(options.skin_color);
+  const Eigen::Vector3f light = options.light_direction.normalized().cast<float>();
+  const float skin_ambient = static_cast<float>(options.skin_ambient);
+  const bool darken = options.depth_darkening > 0 && !pieces.empty();
+  const float darkening = static_cast<float>(options.depth_darkening);
+  const float inv_darkening_scale = static_cast<float>(1.0 / options.depth_darkening_scale);
+  const FrontDepthGrid front =
+      darken ? MakeFrontDepthGrid(pieces, s, bust, occlude, bias) : FrontDepthGrid();
 
   ParallelFor(0, n_tiles, [&](int64_t tile) {
     const int tx0 = static_cast<int>(tile % tiles_x) * kTile;
@@ -438,14 +518,22 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
     float bust_z[kTile * kTile];
     float strong_z[kTile * kTile], weak_z[kTile * kTile];
     float strong_dir[kTile * kTile][2], weak_dir[kTile * kTile][2];
+    float front_z[kTile * kTile];  // coarse front hair depth (for the darkening)
     for (int y = 0; y < th; ++y) {
       for (int x = 0; x < tw; ++x) {
         const int l = y * kTile + x;
         const size_t g = static_cast<size_t>(ty0 + y) * s + tx0 + x;
-        for (int k = 0; k < 3; ++k) color[l][k] = bust.color[g * 3 + k];
+        Eigen::Vector3f c = background;
+        if (options.draw_bust && bust.Seen(g)) {  // Lambert
+          Eigen::Vector3f n(bust.normals[g * 3], bust.normals[g * 3 + 1], bust.normals[g * 3 + 2]);
+          if (n.squaredNorm() > 0) n.normalize();
+          c = skin * (skin_ambient + (1.0f - skin_ambient) * std::max(0.0f, n.dot(light)));
+        }
+        for (int k = 0; k < 3; ++k) color[l][k] = c[k];
         alpha[l] = 0;
-        bust_z[l] = occlude ? bust.z[g] : kNoDepth;
+        bust_z[l] = occlude && bust.Seen(g) ? bust.z[g] : kNoDepth;
         strong_z[l] = weak_z[l] = kNoDepth;
+        front_z[l] = darken ? front.At(tx0 + x, ty0 + y) : kNoDepth;
       }
     }
     // Back to front: sort by mean depth (ties by piece index, so the order is deterministic).
@@ -464,11 +552,15 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
       x1 = std::min(x1, tx0 + tw - 1);
       y0 = std::max(y0, ty0);
       y1 = std::min(y1, ty0 + th - 1);
-      const float ex = p.u1 - p.u0, ey = p.v1 - p.v0;
+      const float ex = p.eu, ey = p.ev;
       const float len2 = ex * ex + ey * ey;
       const float inv_len2 = 1.0f / len2;
       const float inv_len = std::sqrt(inv_len2);
       const StripCoverage strip(std::abs(ex) * inv_len, std::abs(ey) * inv_len, half_width);
+      // Unit growth direction in model axes (v grows downwards, y upwards).
+      const float dx = ex * inv_len, dy = -ey * inv_len;
+      const float pr = p.rgb[0] / kColorScale, pg = p.rgb[1] / kColorScale,
+                  pb = p.rgb[2] / kColorScale;
       for (int y = y0; y <= y1; ++y) {
         const float cy = y + 0.5f - p.v0;
         for (int x = x0; x <= x1; ++x) {
@@ -484,20 +576,24 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
           const float z = p.z0 + t * (p.z1 - p.z0);
           if (z < bust_z[l] - bias) continue;  // behind the bust
           const float a = coverage;
-          color[l][0] += a * (p.r - color[l][0]);
-          color[l][1] += a * (p.g - color[l][1]);
-          color[l][2] += a * (p.b - color[l][2]);
+          float shade = 1.0f;
+          if (front_z[l] > z) {
+            shade = 1.0f - darkening * (1.0f - std::exp((z - front_z[l]) * inv_darkening_scale));
+          }
+          color[l][0] += a * (shade * pr - color[l][0]);
+          color[l][1] += a * (shade * pg - color[l][1]);
+          color[l][2] += a * (shade * pb - color[l][2]);
           alpha[l] += a * (1.0f - alpha[l]);
           if (dist <= strong_dist) {
             if (z > strong_z[l]) {
               strong_z[l] = z;
-              strong_dir[l][0] = p.dx;
-              strong_dir[l][1] = p.dy;
+              strong_dir[l][0] = dx;
+              strong_dir[l][1] = dy;
             }
           } else if (z > weak_z[l]) {
             weak_z[l] = z;
-            weak_dir[l][0] = p.dx;
-            weak_dir[l][1] = p.dy;
+            weak_dir[l][0] = dx;
+            weak_dir[l][1] = dy;
           }
         }
       }
@@ -509,7 +605,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
         for (int k = 0; k < 3; ++k) result.color.at(u, v, k) = LinearToSrgb(color[l][k]);
         result.mask.at(u, v) = alpha[l];
         const size_t g = static_cast<size_t>(v) * s + u;
-        result.bust_mask.at(u, v) = options.draw_bust && bust.z[g] != kNoDepth ? 1.0f : 0.0f;
+        result.bust_mask.at(u, v) = options.draw_bust && bust.Seen(g) ? 1.0f : 0.0f;
         const bool strong = strong_z[l] != kNoDepth;
         if (strong || weak_z[l] != kNoDepth) {
           const float* d = strong ? strong_dir[l] : weak_dir[l];
@@ -594,14 +690,16 @@ RenderOptions RandomRenderOptions(Rng& rng, const RenderOptions& base) {
   o.ambient = rng.Uniform(0.12, 0.35);
   o.diffuse = rng.Uniform(0.55, 0.95);
   // Dark hair shows relatively stronger highlights; keep them visible but not blown out.
-  o.specular_strength = rng.Uniform(0.08, 0.55);
-  o.specular_exponent = std::exp(rng.Uniform(std::log(30.0), std::log(200.0)));
+  o.specular_strength = rng.Uniform(0.05, 0.45);
+  o.specular_exponent = std::exp(rng.Uniform(std::log(80.0), std::log(600.0)));
   o.specular_shift = rng.Uniform(-0.10, 0.15);
   o.secondary_strength = rng.Bernoulli(0.7) ? rng.Uniform(0.05, 0.4) : 0.0;
   o.secondary_exponent = rng.Uniform(8.0, 40.0);
   o.secondary_shift = rng.Uniform(-0.25, -0.05);
   o.strand_jitter = rng.Uniform(0.05, 0.25);
   o.root_darkening = rng.Uniform(0.1, 0.5);
+  o.depth_darkening = rng.Uniform(0.3, 0.8);
+  o.depth_darkening_scale = rng.Uniform(0.008, 0.03);
   o.strand_seed = rng.NextU64();
   // Skin from light to dark (sRGB), with small variation.
   const double tone = rng.Uniform();
@@ -610,7 +708,7 @@ RenderOptions RandomRenderOptions(Rng& rng, const RenderOptions& base) {
   // Backgrounds: a grey level with a small tint.
   const double grey = rng.Uniform(0.05, 0.9);
   for (int i = 0; i < 3; ++i) {
-    o.background[i] = static_cast<float>(std::clamp(grey + rng.Uniform(-0.08, 0.08), 0.0, 1.0));
+    o.background[i] = static_cast<float>(std::clamp(grey + rng.Uniform(-0.05, 0.05), 0.0, 1.0));
   }
   return o;
 }

@@ -47,8 +47,8 @@ struct RenderOptions {
   Eigen::Vector3f hair_color{0.36f, 0.23f, 0.14f};  // base colour, sRGB [0, 1] (default: brown)
   double ambient = 0.25;                            // ambient factor, [0, 2]
   double diffuse = 0.75;                            // Kajiya–Kay diffuse factor, [0, 2]
-  double specular_strength = 0.30;                  // primary (white) highlight factor, [0, 4]
-  double specular_exponent = 80.0;                  // primary highlight sharpness, [1, 10000]
+  double specular_strength = 0.25;                  // primary (white) highlight factor, [0, 4]
+  double specular_exponent = 200.0;                 // primary highlight sharpness, [1, 10000]
   double specular_shift = 0.05;      // primary highlight: tangent tilted by this times the hair
                                      // shell normal (away from head_center), [-1, 1]
   double secondary_strength = 0.20;  // secondary (hair-coloured) highlight factor, [0, 4]; 0 = off
@@ -59,6 +59,11 @@ struct RenderOptions {
                                    // `root_fade` of the strand length, [0, 1]
   double root_fade = 0.3;          // fraction of strand length, (0, 1]
   uint64_t strand_seed = 1;        // seed of the per-strand brightness jitter
+  // Self-shadowing approximation: hair lying Δz behind the front surface of the hair (estimated on
+  // a coarse ~128 × 128 grid of front-most hair depths) is darkened by the factor
+  // 1 − depth_darkening · (1 − exp(−Δz / depth_darkening_scale)).
+  double depth_darkening = 0.6;          // [0, 1]; 0 = off
+  double depth_darkening_scale = 0.015;  // m, (0, 1]
 
   // Light: a directional light (direction TOWARDS the light, model space, need not be unit; the
   // default comes from the upper left of the picture, in front of the face).

@@ -11,6 +11,8 @@
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/io/png.h"
+#include "hairgan/io/strand_io.h"
+#include "hairgan/render/contact_sheet.h"
 #include "hairgan/render/render_test_util.h"
 
 namespace hairgan {
@@ -418,10 +420,16 @@ TEST(RenderStrands, SyntheticHairdoCoversItsSilhouette) {
     }
   }
   MaybeWritePreview("hairdo_direction", dir);
-  for (int i = 0; i < 4; ++i) {
-    Rng rng = Rng::ForTask(100, i);
-    const RenderResult x = RenderStrands(RandomRenderOptions(rng, o), hair);
-    MaybeWritePreview("hairdo_random" + std::to_string(i), x.color);
+  if (std::getenv("HAIRGAN_RENDER_PREVIEW_DIR") != nullptr) {
+    std::vector<Image> sheet = {r.color, dir, rf.color};
+    for (int i = 0; i < 5; ++i) {
+      Rng rng = Rng::ForTask(100, i);
+      sheet.push_back(RenderStrands(RandomRenderOptions(rng, o), hair).color);
+    }
+    ContactSheetOptions co;
+    co.columns = 4;
+    MaybeWritePreview("hairdo_sheet", TileImages(sheet, co));
+    WriteHairModel(std::string(std::getenv("HAIRGAN_RENDER_PREVIEW_DIR")) + "/hairdo.data", hair);
   }
 }
 

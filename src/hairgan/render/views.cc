@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "hairgan/bust/bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
 
@@ -66,6 +67,36 @@ HairModel TransformHair(const HairModel& hair, const Eigen::Isometry3d& transfor
     for (size_t k = 0; k < in.size(); ++k) s[k] = r * in[k] + t;
   }
   return out;
+}
+
+TriangleMesh TransformMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& transform) {
+  TriangleMesh out;
+  out.faces = mesh.faces;
+  out.vertices.reserve(mesh.vertices.size());
+  const Eigen::Matrix3f r = transform.linear().cast<float>();
+  const Eigen::Vector3f t = transform.translation().cast<float>();
+  for (const Eigen::Vector3f& v : mesh.vertices) out.vertices.push_back(r * v + t);
+  return out;
+}
+
+std::vector<RenderResult> RenderViews(const RenderOptions& options, const HairModel& hair,
+                                      const TriangleMesh* bust_mesh,
+                                      const std::vector<View>& views) {
+  options.Check();
+  std::vector<RenderResult> results;
+  for (const View view : views) {
+    const Eigen::Isometry3d transform = ViewTransform(view);
+    RenderOptions o = options;
+    o.head_center = transform * options.head_center;
+    const HairModel turned = TransformHair(hair, transform);
+    if (bust_mesh != nullptr) {
+      const TriangleMesh mesh = TransformMesh(*bust_mesh, transform);
+      results.push_back(RenderStrands(o, turned, &mesh));
+    } else {
+      results.push_back(RenderStrands(o, turned));
+    }
+  }
+  return results;
 }
 
 }  // namespace hairgan

@@ -20,6 +20,7 @@
 namespace hairgan {
 
 class Bust;
+struct TriangleMesh;
 
 enum class View { kFront, kLeft, kBack, kRight };
 
@@ -42,9 +43,16 @@ Eigen::Isometry3d ViewTransform(View view);
 // Every strand point moved by `transform` (root → tip order kept, 1-point strands kept).
 HairModel TransformHair(const HairModel& hair, const Eigen::Isometry3d& transform);
 
-// Renders one picture per view: the hair and the bust (Bust::Posed, composed with its current pose;
-// null = no bust) turned by ViewTransform, with options.head_center moved along. Returns the full
-// results in the order of `views`.
+// Every vertex of a mesh moved by `transform` (faces unchanged).
+TriangleMesh TransformMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& transform);
+
+// Renders one picture per view: the hair and the bust mesh (model space, as posed; null = no bust)
+// turned by ViewTransform, with options.head_center moved along. Returns the full results in the
+// order of `views`.
+std::vector<RenderResult> RenderViews(const RenderOptions& options, const HairModel& hair,
+                                      const TriangleMesh* bust_mesh,
+                                      const std::vector<View>& views);
+// Same with a bust (its Mesh(), turned with the hair; null = no bust).
 std::vector<RenderResult> RenderViews(const RenderOptions& options, const HairModel& hair,
                                       const Bust* bust, const std::vector<View>& views);
 

@@ -35,6 +35,27 @@ BENCHMARK(BM_RenderStrands)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Baseline for ratios on a noisy machine: allocating and filling the five output images of size S
+// (what any renderer returning these outputs must at least do).
+void BM_BaselineAllocateOutputs(benchmark::State& state) {
+  const int s = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    hairgan::RenderResult r;
+    r.color = hairgan::Image(s, s, 3);
+    r.mask = hairgan::Image(s, s, 1);
+    r.direction = hairgan::Image(s, s, 2);
+    r.depth = hairgan::Image(s, s, 1);
+    r.bust_mask = hairgan::Image(s, s, 1);
+    benchmark::DoNotOptimize(r.color.pixels.data());
+  }
+}
+BENCHMARK(BM_BaselineAllocateOutputs)
+    ->ArgNames({"S"})
+    ->Arg(512)
+    ->Arg(1024)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

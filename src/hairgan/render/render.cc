@@ -518,7 +518,6 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
     float bust_z[kTile * kTile];
     float strong_z[kTile * kTile], weak_z[kTile * kTile];
     float strong_dir[kTile * kTile][2], weak_dir[kTile * kTile][2];
-    float front_z[kTile * kTile];  // coarse front hair depth (for the darkening)
     for (int y = 0; y < th; ++y) {
       for (int x = 0; x < tw; ++x) {
         const int l = y * kTile + x;
@@ -533,7 +532,6 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
         alpha[l] = 0;
         bust_z[l] = occlude && bust.Seen(g) ? bust.z[g] : kNoDepth;
         strong_z[l] = weak_z[l] = kNoDepth;
-        front_z[l] = darken ? front.At(tx0 + x, ty0 + y) : kNoDepth;
       }
     }
     // Back to front: sort by mean depth (ties by piece index, so the order is deterministic).
@@ -559,8 +557,19 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
       const StripCoverage strip(std::abs(ex) * inv_len, std::abs(ey) * inv_len, half_width);
       // Unit growth direction in model axes (v grows downwards, y upwards).
       const float dx = ex * inv_len, dy = -ey * inv_len;
-      const float pr = p.rgb[0] / kColorScale, pg = p.rgb[1] / kColorScale,
-                  pb = p.rgb[2] / kColorScale;
+      // Depth darkening, once per piece (the front-depth grid is coarser than a piece).
+      float shade = 1.0f;
+      if (darken) {
+        const float mu = p.u0 + 0.5f * ex, mv = p.v0 + 0.5f * ey;
+        const int mx = std::clamp(static_cast<int>(mu), 0, s - 1);
+        const int my = std::clamp(static_cast<int>(mv), 0, s - 1);
+        const float front_z = front.At(mx, my), mid_z = 0.5f * (p.z0 + p.z1);
+        if (front_z > mid_z) {
+          shade = 1.0f - darkening * (1.0f - std::exp((mid_z - front_z) * inv_darkening_scale));
+        }
+      }
+      const float pr = shade * p.rgb[0] / kColorScale, pg = shade * p.rgb[1] / kColorScale,
+                  pb = shade * p.rgb[2] / kColorScale;
       for (int y = y0; y <= y1; ++y) {
         const float cy = y + 0.5f - p.v0;
         for (int x = x0; x <= x1; ++x) {
@@ -576,13 +585,9 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
           const float z = p.z0 + t * (p.z1 - p.z0);
           if (z < bust_z[l] - bias) continue;  // behind the bust
           const float a = coverage;
-          float shade = 1.0f;
-          if (front_z[l] > z) {
-            shade = 1.0f - darkening * (1.0f - std::exp((z - front_z[l]) * inv_darkening_scale));
-          }
-          color[l][0] += a * (shade * pr - color[l][0]);
-          color[l][1] += a * (shade * pg - color[l][1]);
-          color[l][2] += a * (shade * pb - color[l][2]);
+          color[l][0] += a * (pr - color[l][0]);
+          color[l][1] += a * (pg - color[l][1]);
+          color[l][2] += a * (pb - color[l][2]);
           alpha[l] += a * (1.0f - alpha[l]);
           if (dist <= strong_dist) {
             if (z > strong_z[l]) {

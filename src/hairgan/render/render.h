@@ -60,8 +60,8 @@ struct RenderOptions {
   double root_fade = 0.3;          // fraction of strand length, (0, 1]
   uint64_t strand_seed = 1;        // seed of the per-strand brightness jitter
   // Self-shadowing approximation: hair lying Δz behind the front surface of the hair (estimated on
-  // a coarse ~128 × 128 grid of front-most hair depths) is darkened by the factor
-  // 1 − depth_darkening · (1 − exp(−Δz / depth_darkening_scale)).
+  // a coarse ~128 × 128 grid of front-most hair depths, at each piece's midpoint) is darkened by
+  // the factor 1 − depth_darkening · (1 − exp(−Δz / depth_darkening_scale)).
   double depth_darkening = 0.6;          // [0, 1]; 0 = off
   double depth_darkening_scale = 0.015;  // m, (0, 1]
 

@@ -18,3 +18,14 @@ if(HAIRGAN_BUILD_BENCH)
   add_executable(hairgan_io_bench ${CMAKE_SOURCE_DIR}/bench/io_bench.cc)
   target_link_libraries(hairgan_io_bench PRIVATE hairgan_io benchmark::benchmark)
 endif()
+
+# OpenVDB orientation volumes (.vdb). Debian's libopenvdb-dev ships its FindOpenVDB module here;
+# it needs Boost.Iostreams and TBB.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+target_sources(hairgan_io PRIVATE volume_vdb.cc)
+target_link_libraries(hairgan_io PRIVATE OpenVDB::openvdb)
+if(TARGET hairgan_io_test)
+  target_sources(hairgan_io_test PRIVATE volume_vdb_test.cc)
+  target_link_libraries(hairgan_io_test PRIVATE OpenVDB::openvdb)
+endif()

@@ -59,8 +59,8 @@ Pose RandomPose(Rng& rng, const PoseOptions& options = {});
 // The hair model moved by the pose (every point mapped by Transform(); see the header comment).
 HairModel ApplyPose(const Pose& pose, const HairModel& hair);
 
-// The bust moved by the pose's rotation (Bust::Posed with Rotation() composed after the bust's
-// current pose); the mirror is ignored (see the header comment).
+// The bust moved by the pose's rotation: bust.Posed(Rotation()), which composes the rotation after
+// the bust's current pose; the mirror is ignored (see the header comment).
 Bust PoseBust(const Pose& pose, const Bust& bust);
 
 // An orientation volume [3, D, H, W] (any preset) moved by the pose: output voxel centre q takes

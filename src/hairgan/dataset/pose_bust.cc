@@ -4,8 +4,7 @@
 
 namespace hairgan {
 
-Bust PoseBust(const Pose& pose, const Bust& bust) {
-  return bust.Posed(pose.Rotation() * bust.pose());
-}
+// Bust::Posed composes the given transform after the bust's current pose.
+Bust PoseBust(const Pose& pose, const Bust& bust) { return bust.Posed(pose.Rotation()); }
 
 }  // namespace hairgan

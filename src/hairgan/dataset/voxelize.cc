@@ -26,16 +26,27 @@ void VoxelizeOptions::Check() const {
 
 namespace {
 
-// A segment in continuous voxel coordinates (col, row, dep) with its model-space unit tangent.
+// A segment in continuous voxel coordinates (col, row, dep): start a, unit direction e, length
+// (voxel units), with its model-space unit tangent.
 struct Segment {
-  Eigen::Vector3f a, b;
+  Eigen::Vector3f a, e;
+  float length;
   Eigen::Vector3f tangent;
+  float LowY() const { return std::min(a.y(), a.y() + length * e.y()); }
+  float HighY() const { return std::max(a.y(), a.y() + length * e.y()); }
 };
 
 std::vector<Segment> CollectSegments(const HairModel& hair, const VoxelGrid& grid) {
-  std::vector<Segment> segments;
-  segments.reserve(static_cast<size_t>(std::max<int64_t>(0, hair.PointCount())));
-  for (size_t s = 0; s < hair.strands.size(); ++s) {
+  const int64_t strands = static_cast<int64_t>(hair.strands.size());
+  std::vector<int64_t> first(strands + 1, 0);
+  for (int64_t s = 0; s < strands; ++s) {
+    first[s + 1] = first[s] + std::max<int64_t>(0, int64_t(hair.strands[s].size()) - 1);
+  }
+  std::vector<Segment> segments(static_cast<size_t>(first[strands]));
+  std::vector<uint8_t> keep(segments.size(), 0);
+  // The model → voxel map is x ↦ (x − o)/step with the y and z axes flipped (model_space.h).
+  const Eigen::Vector3f flip(1.0f, -1.0f, -1.0f);
+  ParallelFor(0, strands, [&](int64_t s) {
     const Strand& strand = hair.strands[s];
     for (size_t i = 0; i < strand.size(); ++i) {
       if (!strand[i].allFinite()) {
@@ -47,13 +58,19 @@ std::vector<Segment> CollectSegments(const HairModel& hair, const VoxelGrid& gri
       const Eigen::Vector3f delta = strand[i + 1] - strand[i];
       const float length = delta.norm();
       if (!(length > 0)) continue;
-      Segment seg;
+      Segment& seg = segments[first[s] + i];
       seg.a = grid.PointToVoxel(strand[i].cast<double>()).cast<float>();
-      seg.b = grid.PointToVoxel(strand[i + 1].cast<double>()).cast<float>();
       seg.tangent = delta / length;
-      segments.push_back(seg);
+      seg.e = seg.tangent.cwiseProduct(flip);
+      seg.length = static_cast<float>(length / grid.step());
+      keep[first[s] + i] = 1;
     }
+  });
+  size_t out = 0;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    if (keep[i]) segments[out++] = segments[i];
   }
+  segments.resize(out);
   return segments;
 }
 
@@ -71,7 +88,7 @@ std::vector<float> Splat(const std::vector<Segment>& segments, const VoxelGrid& 
   std::vector<int64_t> offsets(H + 1, 0);
   for (const Segment& s : segments) {
     int h0, h1;
-    CentreRange(std::min(s.a.y(), s.b.y()), std::max(s.a.y(), s.b.y()), r, H, &h0, &h1);
+    CentreRange(s.LowY(), s.HighY(), r, H, &h0, &h1);
     for (int h = h0; h <= h1; ++h) ++offsets[h + 1];
   }
   for (int h = 0; h < H; ++h) offsets[h + 1] += offsets[h];
@@ -81,7 +98,7 @@ std::vector<float> Splat(const std::vector<Segment>& segments, const VoxelGrid& 
     for (size_t i = 0; i < segments.size(); ++i) {
       const Segment& s = segments[i];
       int h0, h1;
-      CentreRange(std::min(s.a.y(), s.b.y()), std::max(s.a.y(), s.b.y()), r, H, &h0, &h1);
+      CentreRange(s.LowY(), s.HighY(), r, H, &h0, &h1);
       for (int h = h0; h <= h1; ++h) binned[fill[h]++] = static_cast<int32_t>(i);
     }
   }
@@ -91,13 +108,12 @@ std::vector<float> Splat(const std::vector<Segment>& segments, const VoxelGrid& 
     const float cy = static_cast<float>(h) + 0.5f;
     for (int64_t k = offsets[h]; k < offsets[h + 1]; ++k) {
       const Segment& s = segments[binned[k]];
-      const Eigen::Vector3f u = s.b - s.a;
-      const float length = u.norm();
-      if (!(length > 0)) continue;  // zero length in voxel units (cannot happen, but be safe)
-      const Eigen::Vector3f e = u / length;
+      const Eigen::Vector3f& e = s.e;
+      const float length = s.length;
+      const Eigen::Vector3f b = s.a + length * e;
       int w0, w1, d0, d1;
-      CentreRange(std::min(s.a.x(), s.b.x()), std::max(s.a.x(), s.b.x()), r, W, &w0, &w1);
-      CentreRange(std::min(s.a.z(), s.b.z()), std::max(s.a.z(), s.b.z()), r, D, &d0, &d1);
+      CentreRange(std::min(s.a.x(), b.x()), std::max(s.a.x(), b.x()), r, W, &w0, &w1);
+      CentreRange(std::min(s.a.z(), b.z()), std::max(s.a.z(), b.z()), r, D, &d0, &d1);
       for (int d = d0; d <= d1; ++d) {
         for (int w = w0; w <= w1; ++w) {
           const Eigen::Vector3f c(w + 0.5f, cy, d + 0.5f);
@@ -146,8 +162,18 @@ std::vector<Neighbour> Neighbours26() {
 }
 
 // Step 4: directions of kUnknown voxels from their neighbours, then smoothing of kFilled voxels.
+// Directions live in the planar output volume (channel c of voxel i at c·N + i).
 void DiffuseDirections(const VoxelizeOptions& options, std::vector<uint8_t>& status,
-                       std::vector<Eigen::Vector3f>& dirs, int D, int H, int W) {
+                       Volume& volume) {
+  const int D = volume.depth, H = volume.height, W = volume.width;
+  const size_t N = static_cast<size_t>(volume.VoxelCount());
+  float* data = volume.data.data();
+  auto get = [data, N](size_t i) { return Eigen::Vector3f(data[i], data[N + i], data[2 * N + i]); };
+  auto set = [data, N](size_t i, const Eigen::Vector3f& v) {
+    data[i] = v.x();
+    data[N + i] = v.y();
+    data[2 * N + i] = v.z();
+  };
   const std::vector<Neighbour> neighbours = Neighbours26();
   std::vector<int64_t> unknown;
   for (size_t i = 0; i < status.size(); ++i) {
@@ -165,7 +191,7 @@ void DiffuseDirections(const VoxelizeOptions& options, std::vector<uint8_t>& sta
       if (nd < 0 || nh < 0 || nw < 0 || nd >= D || nh >= H || nw >= W) continue;
       const size_t j = (static_cast<size_t>(nd) * H + nh) * W + nw;
       if (status[j] != kSplatted && status[j] != kFilled) continue;
-      sum += n.weight * dirs[j];
+      sum += n.weight * get(j);
       any = true;
     }
     if (!any) return false;
@@ -183,7 +209,7 @@ void DiffuseDirections(const VoxelizeOptions& options, std::vector<uint8_t>& sta
     std::vector<int64_t> remaining;
     for (size_t k = 0; k < unknown.size(); ++k) {
       if (found[k]) {
-        dirs[unknown[k]] = next[k];
+        set(unknown[k], next[k]);
         status[unknown[k]] = kFilled;
       } else {
         remaining.push_back(unknown[k]);
@@ -191,7 +217,7 @@ void DiffuseDirections(const VoxelizeOptions& options, std::vector<uint8_t>& sta
     }
     if (remaining.size() == unknown.size()) {  // components without any splatted voxel
       for (int64_t i : remaining) {
-        dirs[i] = Eigen::Vector3f(0, -1, 0);
+        set(i, Eigen::Vector3f(0, -1, 0));
         status[i] = kFilled;
       }
       remaining.clear();
@@ -202,9 +228,9 @@ void DiffuseDirections(const VoxelizeOptions& options, std::vector<uint8_t>& sta
   for (int it = 0; it < options.smoothing_iterations && !filled_all.empty(); ++it) {
     ParallelFor(0, static_cast<int64_t>(filled_all.size()), [&](int64_t k) {
       Eigen::Vector3f mean;
-      next[k] = neighbour_mean(filled_all[k], &mean) ? mean : dirs[filled_all[k]];
+      next[k] = neighbour_mean(filled_all[k], &mean) ? mean : get(filled_all[k]);
     });
-    for (size_t k = 0; k < filled_all.size(); ++k) dirs[filled_all[k]] = next[k];
+    for (size_t k = 0; k < filled_all.size(); ++k) set(filled_all[k], next[k]);
   }
 }
 
@@ -228,7 +254,7 @@ Volume VoxelizeStrandsExcluding(const VoxelizeOptions& options, const HairModel&
   VoxelizeStats st;
   VoxelMask occupied(D, H, W);
   std::vector<uint8_t> status(n, kEmpty);
-  std::vector<Eigen::Vector3f> dirs(n, Eigen::Vector3f::Zero());
+  Volume volume(3, D, H, W);
   const float cancel = static_cast<float>(options.cancel_ratio);
   for (size_t i = 0; i < n; ++i) {
     const float* acc = &sums[4 * i];
@@ -242,7 +268,9 @@ Volume VoxelizeStrandsExcluding(const VoxelizeOptions& options, const HairModel&
     const Eigen::Vector3f s(acc[0], acc[1], acc[2]);
     const float norm = s.norm();
     if (norm > 0 && norm >= cancel * acc[3]) {
-      dirs[i] = s / norm;
+      volume.data[i] = acc[0] / norm;
+      volume.data[n + i] = acc[1] / norm;
+      volume.data[2 * n + i] = acc[2] / norm;
       status[i] = kSplatted;
     } else {
       status[i] = kUnknown;
@@ -264,16 +292,8 @@ Volume VoxelizeStrandsExcluding(const VoxelizeOptions& options, const HairModel&
   for (size_t i = 0; i < n; ++i) {
     if (filled.data[i] && status[i] == kEmpty) status[i] = kUnknown;
   }
-  DiffuseDirections(options, status, dirs, D, H, W);
-
-  Volume volume(3, D, H, W);
-  for (size_t i = 0; i < n; ++i) {
-    if (status[i] == kEmpty) continue;
-    ++st.occupied;
-    volume.data[i] = dirs[i].x();
-    volume.data[n + i] = dirs[i].y();
-    volume.data[2 * n + i] = dirs[i].z();
-  }
+  DiffuseDirections(options, status, volume);
+  for (size_t i = 0; i < n; ++i) st.occupied += status[i] != kEmpty;
   if (stats) *stats = st;
   return volume;
 }

@@ -255,7 +255,63 @@ TEST(VoxelizeTest, WholeHairstyleIsAFilledVolumeOutsideTheHead) {
       static_cast<long long>(stats.closed), static_cast<long long>(stats.cavities),
       static_cast<long long>(stats.cancelled));
   EXPECT_GT(raw_enclosed, 0);
-  EXPECT_GT(fraction, 0.0);
+  // Upper bound: the closing lies inside the dilation of the raw occupancy by its radius, and the
+  // cavity fill adds stats.cavities voxels.
+  const double r = VoxelizeOptions{}.closing_radius / grid.step();
+  const std::vector<float> dist = SquaredDistanceTransform(raw_mask);
+  int64_t dilated = 0, outside_dilation = 0;
+  for (size_t i = 0; i < dist.size(); ++i) {
+    const bool in = dist[i] <= r * r + 1e-4;
+    dilated += in;
+    outside_dilation += occupied.data[i] && !in;
+  }
+  EXPECT_LE(outside_dilation, stats.cavities);
+  std::printf("hairstyle: dilation bound %.4f\n", double(dilated) / raw_mask.VoxelCount());
+  // Band: the strands fill a layer 2–30 mm thick (plus waves) around a 19 cm head down to 10–35 cm
+  // below the roots; measured 0.152 of the 48x64x64 box at seed 3 (raw splat 0.140, dilation
+  // bound 0.21). The band (±12 %) admits kernel tweaks but not a closing that fails (≈ raw) or
+  // bleeds (≈ dilation).
+  EXPECT_GT(fraction, 0.134);
+  EXPECT_LT(fraction, 0.170);
+}
+
+// The options are in metres: the paper and cpu presets describe the same hair volume.
+TEST(VoxelizeTest, PresetsAgreeInModelSpace) {
+  const testing::SyntheticHead head;
+  const HairModel hair = testing::SyntheticHairstyle(head, 3000, 60, 21);
+  const VoxelGrid paper(GetPreset("paper")), cpu(GetPreset("cpu"));
+  const Volume fine = VoxelizeStrandsExcluding(
+      {}, hair, paper, testing::SphereMask(paper, head.centre, head.radius));
+  const Volume coarse =
+      VoxelizeStrandsExcluding({}, hair, cpu, testing::SphereMask(cpu, head.centre, head.radius));
+  // Each cpu voxel is 2x2x2 paper voxels: occupied when at least half of them are.
+  int64_t both = 0, either = 0;
+  double angle_sum = 0;
+  for (int d = 0; d < cpu.depth(); ++d) {
+    for (int h = 0; h < cpu.height(); ++h) {
+      for (int w = 0; w < cpu.width(); ++w) {
+        int count = 0;
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 8; ++k) {
+          const int fd = 2 * d + (k & 1), fh = 2 * h + ((k >> 1) & 1), fw = 2 * w + (k >> 2);
+          if (!fine.Occupied(fd, fh, fw)) continue;
+          ++count;
+          sum += fine.Vector(fd, fh, fw).cast<double>();
+        }
+        const bool a = count >= 4, b = coarse.Occupied(d, h, w);
+        both += a && b;
+        either += a || b;
+        if (a && b && sum.norm() > 0.5) {
+          angle_sum += AngleDeg(sum, coarse.Vector(d, h, w).cast<double>());
+        }
+      }
+    }
+  }
+  const double iou = double(both) / either;
+  std::printf("presets: IoU(paper downsampled, cpu) %.3f, mean direction difference %.2f deg\n",
+              iou, angle_sum / both);
+  EXPECT_GT(iou, 0.8);
+  EXPECT_LT(angle_sum / both, 20.0);
 }
 
 TEST(VoxelizeTest, RejectsBadOptionsAndPoints) {

@@ -18,3 +18,9 @@ target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS})
 hairgan_add_test(hairgan_dataset_test
   SOURCES test_hair.cc voxel_mask_test.cc voxelize_test.cc pose_test.cc
   LIBS hairgan_dataset)
+
+if(HAIRGAN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(hairgan_dataset_bench ${CMAKE_SOURCE_DIR}/bench/dataset_bench.cc test_hair.cc)
+  target_link_libraries(hairgan_dataset_bench PRIVATE hairgan_dataset benchmark::benchmark)
+endif()

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -312,6 +313,66 @@ TEST(VoxelizeTest, PresetsAgreeInModelSpace) {
               iou, angle_sum / both);
   EXPECT_GT(iou, 0.8);
   EXPECT_LT(angle_sum / both, 20.0);
+}
+
+std::string TempPath(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/hairgan_dataset_test_" + name;
+}
+
+// The volume written as .npy is a plain NumPy array [3, D, H, W]: header bytes checked here, and
+// loaded with numpy itself (python3-numpy is installed by scripts/setup.sh).
+TEST(VoxelizeTest, NpyFileIsAPlainNumpyArray) {
+  const VoxelGrid grid(GetPreset("tiny"));
+  const testing::SyntheticHead head;
+  const HairModel hair = testing::SyntheticHairstyle(head, 1500, 40, 8);
+  VoxelizeStats stats;
+  const Volume v = VoxelizeStrandsExcluding(
+      {}, hair, grid, testing::SphereMask(grid, head.centre, head.radius), &stats);
+  ASSERT_GT(stats.occupied, 50);
+  const std::string path = TempPath("volume.npy");
+  WriteVolumeNpy(path, v);
+  const std::vector<uint8_t> bytes = ReadFileBytes(path);
+  ASSERT_GT(bytes.size(), 10u);
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 6), "\x93NUMPY");
+  const size_t header_len = bytes[8] | (size_t(bytes[9]) << 8);  // version 1.0 layout
+  ASSERT_EQ(bytes[6], 1);
+  const std::string header(bytes.begin() + 10, bytes.begin() + 10 + header_len);
+  EXPECT_NE(header.find("'descr': '<f4'"), std::string::npos) << header;
+  EXPECT_NE(header.find("'fortran_order': False"), std::string::npos) << header;
+  EXPECT_NE(header.find("'shape': (3, 12, 16, 16)"), std::string::npos) << header;
+  EXPECT_EQ((10 + header_len) % 64, 0u);
+  ASSERT_EQ(bytes.size(), 10 + header_len + 4 * v.data.size());
+  EXPECT_EQ(std::memcmp(bytes.data() + 10 + header_len, v.data.data(), 4 * v.data.size()), 0);
+  // numpy: shape, dtype, unit vectors inside, exact zeros outside, same occupied count.
+  const std::string script =
+      "import numpy, sys; a = numpy.load(sys.argv[1]); "
+      "assert a.shape == (3, 12, 16, 16) and a.dtype == numpy.float32; "
+      "n = numpy.linalg.norm(a, axis=0); occ = n > 0.5; "
+      "assert numpy.allclose(n[occ], 1, atol=1e-4) and (a[:, ~occ] == 0).all(); "
+      "print(int(occ.sum()))";
+  // Debian's interpreter first (where setup.sh installs python3-numpy), then whatever is on PATH.
+  std::string python;
+  for (const char* candidate : {"/usr/bin/python3", "python3"}) {
+    const std::string probe = std::string(candidate) + " -c 'import numpy' > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  }
+  if (python.empty()) {
+    std::remove(path.c_str());
+    GTEST_SKIP() << "no python3 with numpy: the numpy.load check did not run (header checked)";
+  }
+  const std::string command = python + " -c \"" + script + "\" " + path;
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char line[64] = {0};
+  const bool got = std::fgets(line, sizeof line, pipe) != nullptr;
+  EXPECT_EQ(pclose(pipe), 0) << command;
+  ASSERT_TRUE(got);
+  EXPECT_EQ(std::atoll(line), stats.occupied);
+  std::remove(path.c_str());
 }
 
 TEST(VoxelizeTest, RejectsBadOptionsAndPoints) {

@@ -36,39 +36,65 @@ struct Segment {
   float HighY() const { return std::max(a.y(), a.y() + length * e.y()); }
 };
 
-std::vector<Segment> CollectSegments(const HairModel& hair, const VoxelGrid& grid) {
+// The segments of all strands. Runs of consecutive segments whose directions stay within
+// `merge_cos` (cosine of the merge angle) of their common chord, with the chord at most
+// `merge_length` voxels, become one segment along the chord (options.merge_angle_deg).
+std::vector<Segment> CollectSegments(const HairModel& hair, const VoxelGrid& grid, float merge_cos,
+                                     float merge_length) {
   const int64_t strands = static_cast<int64_t>(hair.strands.size());
   std::vector<int64_t> first(strands + 1, 0);
   for (int64_t s = 0; s < strands; ++s) {
     first[s + 1] = first[s] + std::max<int64_t>(0, int64_t(hair.strands[s].size()) - 1);
   }
   std::vector<Segment> segments(static_cast<size_t>(first[strands]));
-  std::vector<uint8_t> keep(segments.size(), 0);
+  std::vector<int64_t> count(strands, 0);
   // The model → voxel map is x ↦ (x − o)/step with the y and z axes flipped (model_space.h).
   const Eigen::Vector3f flip(1.0f, -1.0f, -1.0f);
+  const float inv_step = static_cast<float>(1.0 / grid.step());
   ParallelFor(0, strands, [&](int64_t s) {
-    const Strand& strand = hair.strands[s];
-    for (size_t i = 0; i < strand.size(); ++i) {
-      if (!strand[i].allFinite()) {
+    const Strand& p = hair.strands[s];
+    const int n = static_cast<int>(p.size());
+    for (int i = 0; i < n; ++i) {
+      if (!p[i].allFinite()) {
         throw InvalidArgument("VoxelizeStrands: strand " + std::to_string(s) + " point " +
                               std::to_string(i) + " is not finite");
       }
     }
-    for (size_t i = 0; i + 1 < strand.size(); ++i) {
-      const Eigen::Vector3f delta = strand[i + 1] - strand[i];
+    Segment* out = &segments[first[s]];
+    int64_t emitted = 0;
+    int anchor = 0;
+    while (anchor + 1 < n) {
+      int end = anchor + 1;
+      // Extend the run while every sub-segment stays within the merge angle of the chord.
+      while (end + 1 < n) {
+        const Eigen::Vector3f chord = p[end + 1] - p[anchor];
+        const float chord_length = chord.norm();
+        if (!(chord_length > 0) || chord_length * inv_step > merge_length) break;
+        bool straight = true;
+        for (int k = anchor; k <= end && straight; ++k) {
+          const Eigen::Vector3f sub = p[k + 1] - p[k];
+          const float sub_length = sub.norm();
+          straight = sub_length == 0 || sub.dot(chord) >= merge_cos * sub_length * chord_length;
+        }
+        if (!straight) break;
+        ++end;
+      }
+      const Eigen::Vector3f delta = p[end] - p[anchor];
       const float length = delta.norm();
-      if (!(length > 0)) continue;
-      Segment& seg = segments[first[s] + i];
-      seg.a = grid.PointToVoxel(strand[i].cast<double>()).cast<float>();
-      seg.tangent = delta / length;
-      seg.e = seg.tangent.cwiseProduct(flip);
-      seg.length = static_cast<float>(length / grid.step());
-      keep[first[s] + i] = 1;
+      if (length > 0) {
+        Segment& seg = out[emitted++];
+        seg.a = grid.PointToVoxel(p[anchor].cast<double>()).cast<float>();
+        seg.tangent = delta / length;
+        seg.e = seg.tangent.cwiseProduct(flip);
+        seg.length = length * inv_step;
+      }
+      anchor = end;
     }
+    count[s] = emitted;
   });
   size_t out = 0;
-  for (size_t i = 0; i < segments.size(); ++i) {
-    if (keep[i]) segments[out++] = segments[i];
+  for (int64_t s = 0; s < strands; ++s) {
+    for (int64_t i = 0; i < count[s]; ++i) segments[out++] = segments[first[s] + i];
   }
   segments.resize(out);
   return segments;
@@ -249,7 +275,9 @@ Volume VoxelizeStrandsExcluding(const VoxelizeOptions& options, const HairModel&
   const size_t n = static_cast<size_t>(grid.VoxelCount());
   const float r = static_cast<float>(std::max(options.splat_radius / grid.step(), 0.9));
 
-  const std::vector<float> sums = Splat(CollectSegments(hair, grid), grid, r);
+  const float merge_cos = static_cast<float>(std::cos(options.merge_angle_deg * M_PI / 180.0));
+  const std::vector<float> sums = Splat(
+      CollectSegments(hair, grid, merge_cos, options.merge_angle_deg > 0 ? 1.5f : 0.0f), grid, r);
 
   VoxelizeStats st;
   VoxelMask occupied(D, H, W);

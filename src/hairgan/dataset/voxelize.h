@@ -58,6 +58,12 @@ struct VoxelizeOptions {
   bool fill_cavities = true;
   // Jacobi sweeps that smooth the diffused directions of filled voxels, ≥ 0 (step 4).
   int smoothing_iterations = 4;
+  // Speed: runs of consecutive segments of a strand that all stay within this angle of their
+  // common chord, the chord at most 1.5 voxel edges long, are splatted as that one chord, degrees,
+  // in [0, 10] (0 = every segment on its own). Strands with many short segments (10k × 100 points
+  // at the cpu preset: 0.2 voxel per segment) then cost a fraction; direction changes of up to
+  // this angle within 1.5 voxels are smoothed by the kernel anyway.
+  double merge_angle_deg = 3.0;
   // A splatted voxel whose tangents cancel below this share of their total weight gets its
   // direction from its neighbours instead, in [0, 1).
   double cancel_ratio = 0.1;

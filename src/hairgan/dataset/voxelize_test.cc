@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -255,7 +256,123 @@ TEST(VoxelizeTest, WholeHairstyleIsAFilledVolumeOutsideTheHead) {
       static_cast<long long>(stats.closed), static_cast<long long>(stats.cavities),
       static_cast<long long>(stats.cancelled));
   EXPECT_GT(raw_enclosed, 0);
-  EXPECT_GT(fraction, 0.0);
+  // Upper bound: the closing lies inside the dilation of the raw occupancy by its radius, and the
+  // cavity fill adds stats.cavities voxels.
+  const double r = VoxelizeOptions{}.closing_radius / grid.step();
+  const std::vector<float> dist = SquaredDistanceTransform(raw_mask);
+  int64_t dilated = 0, outside_dilation = 0;
+  for (size_t i = 0; i < dist.size(); ++i) {
+    const bool in = dist[i] <= r * r + 1e-4;
+    dilated += in;
+    outside_dilation += occupied.data[i] && !in;
+  }
+  EXPECT_LE(outside_dilation, stats.cavities);
+  std::printf("hairstyle: dilation bound %.4f\n", double(dilated) / raw_mask.VoxelCount());
+  // Band: the strands fill a layer 2–30 mm thick (plus waves) around a 19 cm head down to 10–35 cm
+  // below the roots; measured 0.152 of the 48x64x64 box at seed 3 (raw splat 0.140, dilation
+  // bound 0.21). The band (±12 %) admits kernel tweaks but not a closing that fails (≈ raw) or
+  // bleeds (≈ dilation).
+  EXPECT_GT(fraction, 0.134);
+  EXPECT_LT(fraction, 0.170);
+}
+
+// The options are in metres: the paper and cpu presets describe the same hair volume.
+TEST(VoxelizeTest, PresetsAgreeInModelSpace) {
+  const testing::SyntheticHead head;
+  const HairModel hair = testing::SyntheticHairstyle(head, 3000, 60, 21);
+  const VoxelGrid paper(GetPreset("paper")), cpu(GetPreset("cpu"));
+  const Volume fine = VoxelizeStrandsExcluding(
+      {}, hair, paper, testing::SphereMask(paper, head.centre, head.radius));
+  const Volume coarse =
+      VoxelizeStrandsExcluding({}, hair, cpu, testing::SphereMask(cpu, head.centre, head.radius));
+  // Each cpu voxel is 2x2x2 paper voxels: occupied when at least half of them are.
+  int64_t both = 0, either = 0;
+  double angle_sum = 0;
+  for (int d = 0; d < cpu.depth(); ++d) {
+    for (int h = 0; h < cpu.height(); ++h) {
+      for (int w = 0; w < cpu.width(); ++w) {
+        int count = 0;
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 8; ++k) {
+          const int fd = 2 * d + (k & 1), fh = 2 * h + ((k >> 1) & 1), fw = 2 * w + (k >> 2);
+          if (!fine.Occupied(fd, fh, fw)) continue;
+          ++count;
+          sum += fine.Vector(fd, fh, fw).cast<double>();
+        }
+        const bool a = count >= 4, b = coarse.Occupied(d, h, w);
+        both += a && b;
+        either += a || b;
+        if (a && b && sum.norm() > 0.5) {
+          angle_sum += AngleDeg(sum, coarse.Vector(d, h, w).cast<double>());
+        }
+      }
+    }
+  }
+  const double iou = double(both) / either;
+  std::printf("presets: IoU(paper downsampled, cpu) %.3f, mean direction difference %.2f deg\n",
+              iou, angle_sum / both);
+  EXPECT_GT(iou, 0.8);
+  EXPECT_LT(angle_sum / both, 20.0);
+}
+
+std::string TempPath(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/hairgan_dataset_test_" + name;
+}
+
+// The volume written as .npy is a plain NumPy array [3, D, H, W]: header bytes checked here, and
+// loaded with numpy itself (python3-numpy is installed by scripts/setup.sh).
+TEST(VoxelizeTest, NpyFileIsAPlainNumpyArray) {
+  const VoxelGrid grid(GetPreset("tiny"));
+  const testing::SyntheticHead head;
+  const HairModel hair = testing::SyntheticHairstyle(head, 1500, 40, 8);
+  VoxelizeStats stats;
+  const Volume v = VoxelizeStrandsExcluding(
+      {}, hair, grid, testing::SphereMask(grid, head.centre, head.radius), &stats);
+  ASSERT_GT(stats.occupied, 50);
+  const std::string path = TempPath("volume.npy");
+  WriteVolumeNpy(path, v);
+  const std::vector<uint8_t> bytes = ReadFileBytes(path);
+  ASSERT_GT(bytes.size(), 10u);
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 6), "\x93NUMPY");
+  const size_t header_len = bytes[8] | (size_t(bytes[9]) << 8);  // version 1.0 layout
+  ASSERT_EQ(bytes[6], 1);
+  const std::string header(bytes.begin() + 10, bytes.begin() + 10 + header_len);
+  EXPECT_NE(header.find("'descr': '<f4'"), std::string::npos) << header;
+  EXPECT_NE(header.find("'fortran_order': False"), std::string::npos) << header;
+  EXPECT_NE(header.find("'shape': (3, 12, 16, 16)"), std::string::npos) << header;
+  EXPECT_EQ((10 + header_len) % 64, 0u);
+  ASSERT_EQ(bytes.size(), 10 + header_len + 4 * v.data.size());
+  EXPECT_EQ(std::memcmp(bytes.data() + 10 + header_len, v.data.data(), 4 * v.data.size()), 0);
+  // numpy: shape, dtype, unit vectors inside, exact zeros outside, same occupied count.
+  const std::string script =
+      "import numpy, sys; a = numpy.load(sys.argv[1]); "
+      "assert a.shape == (3, 12, 16, 16) and a.dtype == numpy.float32; "
+      "n = numpy.linalg.norm(a, axis=0); occ = n > 0.5; "
+      "assert numpy.allclose(n[occ], 1, atol=1e-4) and (a[:, ~occ] == 0).all(); "
+      "print(int(occ.sum()))";
+  // Debian's interpreter first (where setup.sh installs python3-numpy), then whatever is on PATH.
+  std::string python;
+  for (const char* candidate : {"/usr/bin/python3", "python3"}) {
+    const std::string probe = std::string(candidate) + " -c 'import numpy' > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  }
+  if (python.empty()) {
+    std::remove(path.c_str());
+    GTEST_SKIP() << "no python3 with numpy: the numpy.load check did not run (header checked)";
+  }
+  const std::string command = python + " -c \"" + script + "\" " + path;
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char line[64] = {0};
+  const bool got = std::fgets(line, sizeof line, pipe) != nullptr;
+  EXPECT_EQ(pclose(pipe), 0) << command;
+  ASSERT_TRUE(got);
+  EXPECT_EQ(std::atoll(line), stats.occupied);
+  std::remove(path.c_str());
 }
 
 TEST(VoxelizeTest, RejectsBadOptionsAndPoints) {

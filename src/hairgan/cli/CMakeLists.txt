@@ -12,9 +12,16 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hairgan/cli/ve
 
 set(HAIRGAN_CLI_SOURCES main.cc version_command.cc)
 set(HAIRGAN_CLI_LIBS hairgan_core CLI11::CLI11)
+if(TARGET hairgan_net)  # torch commands (HAIRGAN_WITH_TORCH)
+  list(APPEND HAIRGAN_CLI_SOURCES model_info_command.cc)
+  list(APPEND HAIRGAN_CLI_LIBS hairgan_net)
+endif()
 
 add_executable(hairgan ${HAIRGAN_CLI_SOURCES})
 target_include_directories(hairgan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(hairgan PRIVATE ${HAIRGAN_CLI_LIBS})
+if(TARGET hairgan_net)
+  target_compile_definitions(hairgan PRIVATE HAIRGAN_HAS_NET=1)
+endif()
 # The binary sits at the top of the build folder: build/hairgan.
 set_target_properties(hairgan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

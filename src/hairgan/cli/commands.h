@@ -10,5 +10,6 @@
 namespace hairgan::cli {
 
 void AddVersionCommand(CLI::App& app);
+void AddModelInfoCommand(CLI::App& app);  // torch builds only (HAIRGAN_HAS_NET)
 
 }  // namespace hairgan::cli

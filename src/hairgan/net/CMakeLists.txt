@@ -1,0 +1,19 @@
+# net: Generator, Discriminator, fast inference, model files (DESIGN.md §4, §5). libtorch.
+add_library(hairgan_net
+  conv3d_direct.cc
+  inference.cc
+  model_file.cc
+  networks.cc
+)
+target_include_directories(hairgan_net PUBLIC ${HAIRGAN_SRC})
+target_link_libraries(hairgan_net PUBLIC hairgan_core ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+target_compile_options(hairgan_net PRIVATE ${TORCH_CXX_FLAGS})
+
+hairgan_add_test(hairgan_net_test
+  SOURCES networks_test.cc conv3d_direct_test.cc model_file_test.cc
+  LIBS hairgan_net)
+
+if(HAIRGAN_BUILD_BENCH)
+  add_executable(hairgan_net_bench ${CMAKE_SOURCE_DIR}/bench/net_bench.cc)
+  target_link_libraries(hairgan_net_bench PRIVATE hairgan_net)
+endif()

@@ -11,5 +11,7 @@ namespace hairgan::cli {
 
 void AddVersionCommand(CLI::App& app);
 void AddModelInfoCommand(CLI::App& app);  // torch builds only (HAIRGAN_HAS_NET)
+void AddTrainCommand(CLI::App& app);      // torch builds only (HAIRGAN_HAS_TRAIN)
+void AddEvaluateCommand(CLI::App& app);   // torch builds only (HAIRGAN_HAS_TRAIN)
 
 }  // namespace hairgan::cli

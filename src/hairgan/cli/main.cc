@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
 #if HAIRGAN_HAS_NET
   hairgan::cli::AddModelInfoCommand(app);
 #endif
+#if HAIRGAN_HAS_TRAIN
+  hairgan::cli::AddTrainCommand(app);
+  hairgan::cli::AddEvaluateCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@ add_library(hairgan_train
 target_include_directories(hairgan_train PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_train PUBLIC hairgan_net hairgan_dataset hairgan_eval hairgan_core
   ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+target_compile_options(hairgan_train PRIVATE ${TORCH_CXX_FLAGS})
 
 hairgan_add_test(hairgan_train_test
   SOURCES losses_test.cc trainer_test.cc

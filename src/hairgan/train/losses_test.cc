@@ -19,7 +19,7 @@ TEST(Losses, ContentAtLayerZeroIsHalfSquaredDistancePerSample) {
 
 TEST(Losses, GramAndStyleByHand) {
   // One sample, N = 2 feature maps of M = 3 elements.
-  const torch::Tensor f = torch::tensor({1.0f, 2, 3, 4, 5, 6}).reshape({1, 2, 3});
+  const torch::Tensor f = torch::tensor({1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f}).reshape({1, 2, 3});
   const torch::Tensor a = GramMatrix(f);
   EXPECT_FLOAT_EQ(a[0][0][0].item<float>(), 14);
   EXPECT_FLOAT_EQ(a[0][0][1].item<float>(), 32);

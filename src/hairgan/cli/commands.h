@@ -15,5 +15,8 @@ void AddConvertCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddOrientCommand(CLI::App& app);
+void AddModelInfoCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

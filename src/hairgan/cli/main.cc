@@ -26,6 +26,15 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_ORIENT
   hairgan::cli::AddOrientCommand(app);
 #endif
+#if HAIRGAN_COMMAND_MODEL_INFO
+  hairgan::cli::AddModelInfoCommand(app);
+#endif
+#if HAIRGAN_COMMAND_TRAIN
+  hairgan::cli::AddTrainCommand(app);
+#endif
+#if HAIRGAN_COMMAND_EVALUATE
+  hairgan::cli::AddEvaluateCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

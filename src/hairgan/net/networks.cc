@@ -233,7 +233,7 @@ std::vector<LayerInfo> DescribeGenerator(const Preset& p) {
     y = t.Residual(h + ".res2", y, false, c(256), c(256), 1);
     y = t.Conv(h + ".reduce", y, c(128), 1);
     y = t.Conv(h + ".slices", y, p.depth, 1);
-    t.Note(h + " ϖ", "ϖ", {1, 1, y[1], y[2], y[3]});
+    t.Note(h + ".expand", "exp", {1, 1, y[1], y[2], y[3]});
   }
   std::vector<int64_t> v = {1, 3, p.depth, p.height, p.width};
   t.Note("cat(x,y,z)", "cat", v);
@@ -251,7 +251,7 @@ std::vector<LayerInfo> DescribeDiscriminator(const Preset& p) {
   x = t.Conv("project.1", x, c(64), 2);
   x = t.Conv("project.2", x, c(128), 2);
   x = t.Conv("project.3", x, p.depth, 1);
-  t.Note("project ϖ", "ϖ", {1, 1, x[1], x[2], x[3]});
+  t.Note("project.expand", "exp", {1, 1, x[1], x[2], x[3]});
   std::vector<int64_t> v = {1, 4, p.depth, p.height, p.width};
   t.Note("cat(Y,P(X))", "cat", v);
   const int channels[5] = {c(32), c(64), c(128), c(256), c(512)};

@@ -126,7 +126,7 @@ int64_t CountParameters(const torch::nn::Module& module);
 // One row of the analytic layer table (computed from the preset, no forward pass needed).
 struct LayerInfo {
   std::string name;            // module path, e.g. "head_x.res1.first"
-  std::string kind;            // "C2", "C3", "FC", "ϖ", "+", "cat"
+  std::string kind;            // "C2", "C3", "FC", "exp" (ϖ), "+", "cat"
   std::vector<int64_t> shape;  // output shape for batch 1, e.g. {1, 256, 128, 128}
   int64_t parameters = 0;      // weights + biases
   int64_t macs = 0;            // multiply-accumulates for batch 1 (convolutions and FC only)

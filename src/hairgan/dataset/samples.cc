@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -92,7 +93,22 @@ bool SameRecord(const SampleRecord& a, const SampleRecord& b) {
 
 }  // namespace
 
+std::string ManifestFileName(int shard_index, int shard_count) {
+  if (shard_count <= 1) return kManifestName;
+  char name[64];
+  std::snprintf(name, sizeof(name), "manifest.shard-%03d-of-%03d.json", shard_index + 1, shard_count);
+  return name;
+}
+
 void WriteManifest(const std::string& dir, const DatasetManifest& m) {
+  WriteManifestFile((fs::path(dir) / kManifestName).string(), m);
+}
+
+DatasetManifest ReadManifest(const std::string& dir) {
+  return ReadManifestFile((fs::path(dir) / kManifestName).string());
+}
+
+void WriteManifestFile(const std::string& path, const DatasetManifest& m) {
   const Preset& p = GetPreset(m.preset);
   const Eigen::Vector3d o = ModelBox::Origin(), s = ModelBox::Size();
   json j = {{"format", "hairgan-dataset"},
@@ -108,12 +124,10 @@ void WriteManifest(const std::string& dir, const DatasetManifest& m) {
             {"samples", json::array()}};
   for (const SampleRecord& r : m.samples) j["samples"].push_back(ToJson(r));
   const std::string text = j.dump(1);
-  AtomicWrite((fs::path(dir) / kManifestName).string(),
-              [&](std::ostream& out) { out << text << "\n"; });
+  AtomicWrite(path, [&](std::ostream& out) { out << text << "\n"; });
 }
 
-DatasetManifest ReadManifest(const std::string& dir) {
-  const std::string path = (fs::path(dir) / kManifestName).string();
+DatasetManifest ReadManifestFile(const std::string& path) {
   const std::vector<uint8_t> bytes = ReadFileBytes(path);
   json j;
   try {

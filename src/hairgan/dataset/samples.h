@@ -61,6 +61,12 @@ std::string SplitOfHairstyle(const std::string& hairstyle, uint64_t seed, double
 DatasetManifest ReadManifest(const std::string& dataset_dir);
 // Writes DATA/manifest.json atomically.
 void WriteManifest(const std::string& dataset_dir, const DatasetManifest& manifest);
+// The same for any manifest file (shards write DATA/manifest.shard-III-of-NNN.json).
+DatasetManifest ReadManifestFile(const std::string& path);
+void WriteManifestFile(const std::string& path, const DatasetManifest& manifest);
+// File name of a shard's manifest: "manifest.json" when shard_count is 1, else
+// "manifest.shard-III-of-NNN.json" (1-based III).
+std::string ManifestFileName(int shard_index, int shard_count);
 // Joins shard manifests of one dataset: same preset and seed required (InvalidArgument otherwise);
 // samples are ordered by id, duplicates (same id) must be identical and are kept once.
 DatasetManifest MergeManifests(const std::vector<DatasetManifest>& shards);

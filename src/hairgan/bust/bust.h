@@ -44,16 +44,16 @@ struct ScalpPoint {
 
 // Tunables of the procedural bust. Defaults give the USC-like head of the header comment.
 struct BustOptions {
-  double head_top_y = 1.887;     // m, highest point of the cranium
-  double chin_y = 1.575;         // m, lowest point of the chin
-  double head_half_width = 0.08; // m, half of the head width without ears
-  double nose_tip_z = 0.137;     // m
-  double head_back_z = -0.12;    // m, back of the head
+  double head_top_y = 1.887;          // m, highest point of the cranium
+  double chin_y = 1.575;              // m, lowest point of the chin
+  double head_half_width = 0.08;      // m, half of the head width without ears
+  double nose_tip_z = 0.137;          // m
+  double head_back_z = -0.12;         // m, back of the head
   double shoulder_half_width = 0.28;  // m, |x| reached by the shoulders
-  double shoulder_y = 1.45;      // m, height of the shoulder tops at their outer end
-  double cut_y = 1.40;           // m, the bust is cut flat here
-  double mesh_resolution = 0.004;  // m, edge length target of the generated mesh
-  void Check() const;            // throws InvalidArgument on an impossible configuration
+  double shoulder_y = 1.45;           // m, height of the shoulder tops at their outer end
+  double cut_y = 1.40;                // m, the bust is cut flat here
+  double mesh_resolution = 0.004;     // m, edge length target of the generated mesh
+  void Check() const;                 // throws InvalidArgument on an impossible configuration
 };
 
 class Bust {
@@ -102,13 +102,28 @@ class Bust {
 
  private:
   Bust(std::shared_ptr<const Shape> shape, const Eigen::Isometry3d& pose);
+  // Unposed frame ← posed frame; queries skip the transform when the pose is the identity.
+  Eigen::Vector3d ToShape(const Eigen::Vector3d& p) const {
+    return identity_ ? p : Eigen::Vector3d(inverse_rotation_ * p + inverse_translation_);
+  }
   std::shared_ptr<const Shape> shape_;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d inverse_rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d inverse_translation_ = Eigen::Vector3d::Zero();
+  bool identity_ = true;
 };
 
 // Orthographic bust depth map at size S (DESIGN.md §2 camera, §3 channel 3):
 // depth[v·S + u] = (z_surface − z_min) / D_box at the front-most surface point seen through pixel
 // (u, v)'s centre, so nearer is brighter; exactly 0 where the ray misses the bust.
 std::vector<float> BustDepthMap(const Bust& bust, int size);
+
+// Wavefront OBJ of a triangle mesh: `v x y z` records, then `f a b c` (1-based). Atomic write.
+void WriteMeshObj(const std::string& path, const TriangleMesh& mesh);
+// Reads the `v` and `f` records of an OBJ (polygons fan-triangulated; `f a/b/c` forms and negative
+// indices accepted; other records ignored). Throws IoError when the file cannot be read and
+// FormatError naming the file, line and problem when a record is malformed, an index is out of
+// range, or there are no faces.
+TriangleMesh ReadMeshObj(const std::string& path);
 
 }  // namespace hairgan

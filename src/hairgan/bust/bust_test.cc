@@ -1,0 +1,450 @@
+#include "hairgan/bust/bust.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <numeric>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/core/model_space.h"
+#include "hairgan/core/random.h"
+
+namespace hairgan {
+namespace {
+
+using Eigen::Vector3d;
+
+const Bust& Default() {
+  static const Bust bust = Bust::Procedural();
+  return bust;
+}
+
+// First hit of a ray, or NaN.
+Vector3d Hit(const Bust& b, const Vector3d& o, const Vector3d& d) {
+  const auto t = b.RayCast(o, d, 2.0);
+  return t ? Vector3d(o + *t * d) : Vector3d::Constant(NAN);
+}
+
+TEST(BustProportions, MatchDesign) {
+  const Bust& b = Default();
+  // Head top: highest hit of rays cast downwards near the mid-plane.
+  double top = -1;
+  for (double x = -0.02; x <= 0.02; x += 0.002)
+    for (double z = -0.04; z <= 0.04; z += 0.002)
+      top = std::max(top, Hit(b, {x, 2.2, z}, {0, -1, 0}).y());
+  EXPECT_NEAR(top, 1.887, 0.003);
+  // Back of the head: the furthest hit of rays cast forwards.
+  double back = 1;
+  for (double y = 1.65; y <= 1.85; y += 0.002)
+    back = std::min(back, Hit(b, {0, y, -0.5}, {0, 0, 1}).z());
+  EXPECT_NEAR(back, -0.12, 0.003);
+  // Nose tip: the nearest point to the camera.
+  double nose = -1;
+  for (double x = -0.01; x <= 0.01; x += 0.001)
+    for (double y = 1.64; y <= 1.72; y += 0.001)
+      nose = std::max(nose, Hit(b, {x, y, 0.5}, {0, 0, -1}).z());
+  EXPECT_NEAR(nose, 0.137, 0.002);
+  // Chin: lowest height at which a front ray at x = 0 still hits the face (z > 0.06), not the neck.
+  double chin = 2;
+  for (double y = 1.66; y >= 1.5; y -= 0.0005)
+    if (Hit(b, {0, y, 0.5}, {0, 0, -1}).z() > 0.06) chin = y;
+  EXPECT_GE(chin, 1.55);
+  EXPECT_LE(chin, 1.60);
+  // Head width without ears (above the ears) and with ears.
+  double half_width = 0, ear_half_width = 0;
+  for (double y = 1.60; y <= 1.88; y += 0.002)
+    for (double z = -0.1; z <= 0.1; z += 0.002) {
+      const double x = Hit(b, {0.5, y, z}, {-1, 0, 0}).x();
+      if (!(x > 0)) continue;
+      if (y > 1.78) half_width = std::max(half_width, x);
+      ear_half_width = std::max(ear_half_width, x);
+      const double mx = Hit(b, {-0.5, y, z}, {1, 0, 0}).x();
+      EXPECT_NEAR(mx, -x, 1e-3) << "asymmetric at y=" << y << " z=" << z;
+    }
+  EXPECT_NEAR(2 * half_width, 0.16, 0.006);
+  EXPECT_NEAR(2 * ear_half_width, 0.23, 0.008);
+  // Shoulders: |x| reached at y = 1.45.
+  double shoulder = 0;
+  for (double z = -0.1; z <= 0.08; z += 0.002)
+    shoulder = std::max(shoulder, Hit(b, {0.6, 1.45, z}, {-1, 0, 0}).x());
+  EXPECT_NEAR(shoulder, 0.28, 0.006);
+  // Flat cut.
+  EXPECT_LT(b.SignedDistance({0, 1.401, 0}), 0);
+  EXPECT_LT(b.SignedDistance({0.15, 1.401, 0}), 0);
+  EXPECT_GT(b.SignedDistance({0, 1.399, 0}), 0);
+  EXPECT_NEAR(b.SignedDistance({0.1, 1.39, 0}), 0.01, 1e-3);
+}
+
+TEST(BustSdf, NormalsAndDistances) {
+  const Bust& b = Default();
+  EXPECT_LT(b.SignedDistance(b.HeadCenter()), -0.05);
+  EXPECT_NEAR(b.SignedDistance({0, 1.897, 0}), 0.01, 1e-3);  // 1 cm above the head top
+  EXPECT_GT(b.Normal({0, 1.887, -0.008}).y(), 0.99);
+  EXPECT_LT(b.Normal({0, 1.75, -0.12}).z(), -0.97);
+  EXPECT_GT(b.SignedDistance({0, 1.6, 0.5}), 0.3);     // far in front: conservative, positive
+  EXPECT_GT(b.SignedDistance({0.9, 2.5, -0.7}), 0.5);  // outside the cached grid
+  // Gradient norm ≈ 1 near the surface (a true distance, not just an implicit function).
+  Rng rng(3);
+  for (int i = 0; i < 200; ++i) {
+    const auto s = b.SampleScalp(1, i)[0];
+    const Vector3d p = s.position + 0.003 * s.normal;
+    EXPECT_NEAR(b.SignedDistance(p), 0.003, 6e-4);
+  }
+}
+
+TEST(BustSdf, RayCastAndPushOutside) {
+  const Bust& b = Default();
+  EXPECT_FALSE(b.RayCast({0.3, 1.9, 0.5}, {0, 0, -1}, 2.0));  // passes beside the bust
+  EXPECT_FALSE(b.RayCast({0, 1.75, 0.5}, {0, 0, -1}, 0.2));   // stops short
+  const auto t = b.RayCast({0, 1.75, 0.5}, {0, 0, -1}, 2.0);
+  ASSERT_TRUE(t);
+  EXPECT_LT(std::abs(b.SignedDistance({0, 1.75, 0.5 - *t})), 1e-4);
+  // PushOutside: inside → on the margin shell; far outside → unchanged.
+  Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    const Vector3d p = b.HeadCenter() + 0.09 * rng.UnitVector();
+    const Vector3d q = b.PushOutside(p, 0.002);
+    if (b.SignedDistance(p) >= 0.002) {
+      EXPECT_EQ(q, p);
+    } else {
+      EXPECT_NEAR(b.SignedDistance(q), 0.002, 1e-5) << p.transpose();
+    }
+  }
+  const Vector3d far(0, 2.0, 0.3);
+  EXPECT_EQ(b.PushOutside(far, 0.01), far);
+}
+
+// Every depth pixel is the first surface crossing along its camera ray.
+void CheckDepthMap(const Bust& b, int size, int stride) {
+  const std::vector<float> depth = BustDepthMap(b, size);
+  ASSERT_EQ(depth.size(), size_t(size) * size);
+  const ImageCamera camera(size);
+  const double z_min = ModelBox::Origin().z(), d_box = ModelBox::Size().z();
+  int hits = 0;
+  for (int v = 0; v < size; v += stride)
+    for (int u = 0; u < size; u += stride) {
+      const float value = depth[v * size + u];
+      const Eigen::Vector2d xy = camera.PixelCenter(u, v);
+      const double z_hit = value > 0 ? z_min + value * d_box : z_min;
+      if (value > 0) {
+        ++hits;
+        EXPECT_LT(std::abs(b.SignedDistance({xy.x(), xy.y(), z_hit})), 1e-3) << u << "," << v;
+      }
+      for (double z = z_min + d_box; z > z_hit + 1.5e-3; z -= 5e-4)
+        ASSERT_GT(b.SignedDistance({xy.x(), xy.y(), z}), 0) << u << "," << v << " z=" << z;
+    }
+  EXPECT_GT(hits, 0);
+}
+
+TEST(BustDepthMap, MatchesImplicitSurface) {
+  CheckDepthMap(Default(), 256, 3);
+  // Brighter is nearer: the nose tip pixel is the brightest of the face.
+  const int s = 128;
+  const std::vector<float> depth = BustDepthMap(Default(), s);
+  const float max_value = *std::max_element(depth.begin(), depth.end());
+  const Eigen::Vector2d nose = ImageCamera(s).PointToPixel({0, 1.677, 0.137});
+  EXPECT_NEAR(max_value, (0.137 - ModelBox::Origin().z()) / ModelBox::Size().z(), 0.01);
+  EXPECT_GT(depth[int(nose.y()) * s + int(nose.x())], max_value - 0.02);
+  EXPECT_EQ(depth[0], 0.0f);
+}
+
+TEST(BustDepthMap, PosedBust) {
+  const Eigen::Isometry3d pose(Eigen::AngleAxisd(0.3, Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(-0.1, Vector3d::UnitX()));
+  Eigen::Isometry3d about_head = Eigen::Translation3d(Default().HeadCenter()) * pose *
+                                 Eigen::Translation3d(-Default().HeadCenter());
+  CheckDepthMap(Default().Posed(about_head), 128, 2);
+}
+
+TEST(BustLandmarks, OnSurfaceWithDlibLayout) {
+  const std::vector<Vector3d> l = Default().Landmarks();
+  ASSERT_EQ(l.size(), 68u);
+  for (int i = 0; i < 68; ++i) EXPECT_LT(std::abs(Default().SignedDistance(l[i])), 1e-3) << i;
+  auto mean_y = [&](int a, int b) {
+    double s = 0;
+    for (int i = a; i <= b; ++i) s += l[i].y();
+    return s / (b - a + 1);
+  };
+  const double brows = mean_y(17, 26), eyes = mean_y(36, 47), mouth = mean_y(48, 67);
+  EXPECT_GT(brows, eyes + 0.01);
+  EXPECT_GT(eyes, l[30].y() + 0.03);  // nose tip
+  EXPECT_GT(l[30].y(), l[33].y());    // tip above the nostril base
+  EXPECT_GT(l[33].y(), mouth + 0.01);
+  EXPECT_GT(mouth, l[8].y() + 0.02);       // chin
+  EXPECT_GT(l[30].z(), l[39].z() + 0.02);  // the nose sticks out
+  // Subject's right (image left) is −x: jaw 0, right brow 17, right eye 36, mouth corner 48.
+  for (int i : {0, 4, 17, 36, 39, 48, 31}) EXPECT_LT(l[i].x(), -0.01) << i;
+  // Eye corners: width and inter-ocular distance of a human face.
+  EXPECT_NEAR(l[45].x() - l[36].x(), 0.092, 0.01);
+  // Jaw outline goes down monotonically from 0 to 8, and is wider than the eyes.
+  for (int i = 1; i <= 8; ++i) EXPECT_LT(l[i].y(), l[i - 1].y()) << i;
+  EXPECT_LT(l[0].x(), l[36].x() - 0.01);
+  // Left/right symmetry.
+  std::vector<std::pair<int, int>> mirror;
+  for (int i = 0; i <= 16; ++i) mirror.push_back({i, 16 - i});
+  for (int i = 0; i < 10; ++i) mirror.push_back({17 + i, 26 - i});
+  for (int i = 27; i <= 30; ++i) mirror.push_back({i, i});
+  for (int i = 0; i < 5; ++i) mirror.push_back({31 + i, 35 - i});
+  const int eyes_pairs[][2] = {{36, 45}, {37, 44}, {38, 43}, {39, 42}, {40, 47}, {41, 46}};
+  for (auto& e : eyes_pairs) mirror.push_back({e[0], e[1]});
+  for (int i = 0; i <= 6; ++i) mirror.push_back({48 + i, 54 - i});
+  for (int i = 0; i <= 4; ++i) mirror.push_back({55 + i, 59 - i});
+  for (int i = 0; i <= 4; ++i) mirror.push_back({60 + i, 64 - i});
+  for (int i = 0; i <= 2; ++i) mirror.push_back({65 + i, 67 - i});
+  for (auto [a, b] : mirror) {
+    EXPECT_NEAR(l[a].x(), -l[b].x(), 1e-3) << a << "/" << b;
+    EXPECT_NEAR(l[a].y(), l[b].y(), 1e-3) << a << "/" << b;
+    EXPECT_NEAR(l[a].z(), l[b].z(), 1e-3) << a << "/" << b;
+  }
+}
+
+TEST(BustScalp, RootsOnScalpAndUniform) {
+  const Bust& b = Default();
+  const double area = b.ScalpArea();
+  EXPECT_GT(area, 0.04);
+  EXPECT_LT(area, 0.12);
+  const int n = 3000;
+  const std::vector<ScalpPoint> roots = b.SampleScalp(n, 7);
+  ASSERT_EQ(static_cast<int>(roots.size()), n);
+  double y_min = 9, y_max = -9;
+  const std::vector<Vector3d> l = b.Landmarks();
+  const double brow_y = std::max(l[19].y(), l[24].y());
+  for (const ScalpPoint& r : roots) {
+    ASSERT_LT(std::abs(b.SignedDistance(r.position)), 1e-3);
+    ASSERT_TRUE(b.OnScalp(r.position));
+    EXPECT_NEAR(r.normal.norm(), 1, 1e-9);
+    EXPECT_GT(r.normal.dot(r.position - b.HeadCenter()), 0);
+    const Vector3d rel = r.position - b.HeadCenter();
+    EXPECT_NEAR(r.azimuth, std::atan2(rel.x(), rel.z()), 1e-9);
+    EXPECT_NEAR(r.elevation, std::atan2(rel.y(), std::hypot(rel.x(), rel.z())), 1e-9);
+    if (std::abs(r.azimuth) < 0.3) EXPECT_GT(r.position.y(), brow_y + 0.02);  // forehead
+    y_min = std::min(y_min, r.position.y());
+    y_max = std::max(y_max, r.position.y());
+  }
+  EXPECT_GT(y_max, 1.875);
+  EXPECT_GT(y_min, 1.68);
+  EXPECT_LT(y_min, 1.72);
+  // Not on the face, nor on the ears.
+  EXPECT_FALSE(b.OnScalp(l[30]));
+  EXPECT_FALSE(b.OnScalp(l[27]));
+  EXPECT_FALSE(b.OnScalp(Hit(b, {0.5, 1.715, -0.03}, {-1, 0, 0})));  // ear
+  EXPECT_FALSE(b.OnScalp({0, 1.95, 0}));                             // off the surface
+  EXPECT_TRUE(b.OnScalp(Hit(b, {0, 2.2, 0}, {0, -1, 0})));           // crown
+  // Blue-noise spread: nearest-neighbour distances against the spacing sqrt(area / n).
+  const double spacing = std::sqrt(area / n);
+  std::vector<double> nn(n, 1e9);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double d = (roots[i].position - roots[j].position).norm();
+      nn[i] = std::min(nn[i], d);
+      nn[j] = std::min(nn[j], d);
+    }
+  const double mean = std::accumulate(nn.begin(), nn.end(), 0.0) / n;
+  EXPECT_GT(*std::min_element(nn.begin(), nn.end()), 0.35 * spacing);  // uniform random: ≈ 0.01
+  EXPECT_GT(mean, 0.75 * spacing);                                     // uniform random: 0.5
+  EXPECT_LT(mean, 1.1 * spacing);
+  // Uniform by area: the share of roots in front of the head centre equals the share of area.
+  const TriangleMesh mesh = b.Mesh();
+  double front_area = 0, scalp_area = 0;
+  for (const auto& f : mesh.faces) {
+    const Vector3d a = mesh.vertices[f[0]].cast<double>(), c1 = mesh.vertices[f[1]].cast<double>(),
+                   c2 = mesh.vertices[f[2]].cast<double>();
+    const Vector3d centroid = (a + c1 + c2) / 3;
+    if (!b.OnScalp(centroid, 2e-3)) continue;
+    const double t = 0.5 * (c1 - a).cross(c2 - a).norm();
+    scalp_area += t;
+    if (centroid.z() > b.HeadCenter().z()) front_area += t;
+  }
+  EXPECT_NEAR(scalp_area, area, 0.03 * area);
+  int front = 0;
+  for (const ScalpPoint& r : roots) front += r.position.z() > b.HeadCenter().z();
+  EXPECT_NEAR(double(front) / n, front_area / scalp_area, 0.02);
+  // Deterministic per seed.
+  const auto again = b.SampleScalp(n, 7);
+  const auto other = b.SampleScalp(n, 8);
+  EXPECT_EQ(again[123].position, roots[123].position);
+  EXPECT_NE(other[123].position, roots[123].position);
+  EXPECT_TRUE(b.SampleScalp(0, 1).empty());
+  EXPECT_THROW(b.SampleScalp(-1, 1), InvalidArgument);
+}
+
+TEST(BustPose, QueriesFollowThePose) {
+  const Bust& b = Default();
+  const Eigen::Isometry3d pose = Eigen::Translation3d(0.01, -0.02, 0.03) *
+                                 Eigen::AngleAxisd(0.4, Vector3d(0.2, 1, 0.1).normalized());
+  const Bust posed = b.Posed(pose);
+  Rng rng(11);
+  for (int i = 0; i < 300; ++i) {
+    const Vector3d p = b.HeadCenter() + Vector3d(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.35, 0.2),
+                                                 rng.Uniform(-0.2, 0.2));
+    EXPECT_NEAR(posed.SignedDistance(pose * p), b.SignedDistance(p), 1e-9);
+    if (std::abs(b.SignedDistance(p)) < 0.01) {
+      EXPECT_LT((posed.Normal(pose * p) - pose.linear() * b.Normal(p)).norm(), 1e-9);
+    }
+    const Vector3d q = b.PushOutside(p, 0.003);
+    EXPECT_LT((posed.PushOutside(pose * p, 0.003) - pose * q).norm(), 1e-9);
+  }
+  const Vector3d o(0.02, 1.7, 0.5), d(0, 0, -1);
+  const auto t0 = b.RayCast(o, d, 1.0);
+  const auto t1 = posed.RayCast(pose * o, pose.linear() * d, 1.0);
+  ASSERT_TRUE(t0 && t1);
+  EXPECT_NEAR(*t0, *t1, 1e-9);
+  const auto l0 = b.Landmarks(), l1 = posed.Landmarks();
+  for (int i = 0; i < 68; ++i) EXPECT_LT((pose * l0[i] - l1[i]).norm(), 1e-9);
+  EXPECT_LT((posed.HeadCenter() - pose * b.HeadCenter()).norm(), 1e-12);
+  const auto r0 = b.SampleScalp(100, 3), r1 = posed.SampleScalp(100, 3);
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_LT((pose * r0[i].position - r1[i].position).norm(), 1e-9);
+    EXPECT_LT((pose.linear() * r0[i].normal - r1[i].normal).norm(), 1e-9);
+    EXPECT_EQ(r0[i].azimuth, r1[i].azimuth);
+    EXPECT_TRUE(posed.OnScalp(r1[i].position));
+  }
+  const TriangleMesh m0 = b.Mesh(), m1 = posed.Mesh();
+  ASSERT_EQ(m0.vertices.size(), m1.vertices.size());
+  EXPECT_LT((pose.cast<float>() * m0.vertices[77] - m1.vertices[77]).norm(), 1e-5);
+  // Composition: Posed(a).Posed(b) == Posed(b·a).
+  const Eigen::Isometry3d second(Eigen::AngleAxisd(-0.2, Vector3d::UnitX()));
+  const Vector3d p(0.03, 1.8, 0.05);
+  EXPECT_NEAR(posed.Posed(second).SignedDistance(p), b.Posed(second * pose).SignedDistance(p),
+              1e-12);
+}
+
+TEST(BustMesh, ClosedOrientedOnSurface) {
+  const Bust& b = Default();
+  const TriangleMesh m = b.Mesh();
+  ASSERT_GT(m.faces.size(), 10000u);
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : m.faces)
+    for (int s = 0; s < 3; ++s) ++directed[{f[s], f[(s + 1) % 3]}];
+  int64_t bad = 0;
+  for (const auto& [e, count] : directed) {
+    // Each edge is used once in each direction: shared by exactly 2 faces, consistently oriented.
+    if (count != 1 || directed.count({e.second, e.first}) != 1 ||
+        directed.at({e.second, e.first}) != 1)
+      ++bad;
+  }
+  EXPECT_EQ(bad, 0);
+  const int64_t edges = directed.size() / 2;
+  EXPECT_EQ(int64_t(m.vertices.size()) - edges + int64_t(m.faces.size()), 2);  // a sphere
+  double max_d = 0;
+  for (size_t i = 0; i < m.vertices.size(); i += 7)
+    max_d = std::max(max_d, std::abs(b.SignedDistance(m.vertices[i].cast<double>())));
+  EXPECT_LT(max_d, 1e-3);
+  // Outward orientation: positive enclosed volume, and face normals agree with the field.
+  double volume = 0;
+  int agree = 0;
+  for (const auto& f : m.faces) {
+    const Vector3d a = m.vertices[f[0]].cast<double>(), c1 = m.vertices[f[1]].cast<double>(),
+                   c2 = m.vertices[f[2]].cast<double>();
+    volume += a.dot(c1.cross(c2)) / 6;
+    const Vector3d n = (c1 - a).cross(c2 - a);
+    agree += n.dot(b.Normal((a + c1 + c2) / 3)) > 0;
+  }
+  EXPECT_GT(volume, 0.01);  // m³: head ≈ 4.5 l, neck and shoulders more
+  EXPECT_LT(volume, 0.05);
+  EXPECT_GT(agree, 0.999 * m.faces.size());
+}
+
+std::string TempPath(const std::string& name) {
+  return (testing::TempDir().empty() ? std::string("/tmp/") : testing::TempDir()) + name;
+}
+
+TEST(BustObj, RoundTrip) {
+  const Bust& b = Default();
+  const std::string path = TempPath("hairgan_bust_roundtrip.obj");
+  WriteMeshObj(path, b.Mesh());
+  const Bust loaded = Bust::FromObj(path);
+  EXPECT_EQ(loaded.Mesh().faces.size(), b.Mesh().faces.size());
+  Rng rng(2);
+  for (int i = 0; i < 500; ++i) {
+    const Vector3d p = b.HeadCenter() + Vector3d(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.33, 0.14),
+                                                 rng.Uniform(-0.14, 0.13));
+    const double d = b.SignedDistance(p);
+    // The procedural field is exact near its surface only and conservative (smaller) further out
+    // (blends of analytic primitives); the loaded one is the exact distance to the mesh.
+    const double e = loaded.SignedDistance(p);
+    if (std::abs(d) < 0.003) EXPECT_NEAR(e, d, 1e-3) << p.transpose();
+    if (std::abs(d) > 0.002) EXPECT_EQ(e > 0, d > 0) << p.transpose() << " " << d;
+    if (d > 0) EXPECT_GT(e, d - 1e-3) << p.transpose();
+  }
+  // A point beside the neck that a race in the grid build once got wrong (inside instead of 19 mm
+  // outside).
+  EXPECT_NEAR(loaded.SignedDistance({-0.155754, 1.527719, -0.046007}), 0.01915, 5e-4);
+  const auto l0 = b.Landmarks(), l1 = loaded.Landmarks();
+  for (int i = 0; i < 68; ++i) {
+    EXPECT_LT((l0[i] - l1[i]).norm(), 2e-3) << i;
+    EXPECT_LT(std::abs(loaded.SignedDistance(l1[i])), 1e-3) << i;
+  }
+  EXPECT_NEAR(loaded.ScalpArea(), b.ScalpArea(), 0.03 * b.ScalpArea());
+  for (const ScalpPoint& r : loaded.SampleScalp(300, 1)) {
+    EXPECT_TRUE(loaded.OnScalp(r.position));
+    EXPECT_TRUE(b.OnScalp(r.position, 2e-3));
+  }
+  std::remove(path.c_str());
+}
+
+void ExpectFormatError(const std::string& text, const std::string& needle) {
+  const std::string path = TempPath("hairgan_bust_bad.obj");
+  {
+    std::ofstream out(path);
+    out << text;
+  }
+  try {
+    Bust::FromObj(path);
+    ADD_FAILURE() << "no error for: " << text;
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST(BustObj, MalformedRefused) {
+  ExpectFormatError("v 0 0 0\nv 1 0 0\nv 0 1 zz\nf 1 2 3\n", "line 3");
+  ExpectFormatError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "line 4: vertex index 4 out of range");
+  ExpectFormatError("v 0 0 0\nv 1 0 0\nv 0 1 0\n# comment\nf 1 2\n", "line 5");
+  ExpectFormatError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x/1\n", "line 4: bad vertex index");
+  ExpectFormatError("v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces");
+  EXPECT_THROW(Bust::FromObj(TempPath("hairgan_no_such_file.obj")), IoError);
+  // Polygons and negative indices are accepted.
+  const std::string path = TempPath("hairgan_bust_quad.obj");
+  {
+    std::ofstream out(path);
+    out << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf -4/1 -3/2 -2/3 -1/4\n";
+  }
+  const TriangleMesh quad = ReadMeshObj(path);
+  EXPECT_EQ(quad.faces.size(), 2u);
+  EXPECT_EQ(quad.faces[1], Eigen::Vector3i(0, 2, 3));
+  std::remove(path.c_str());
+}
+
+TEST(BustOptions, Checked) {
+  BustOptions o;
+  EXPECT_NO_THROW(o.Check());
+  o.cut_y = 1.6;
+  EXPECT_THROW(o.Check(), InvalidArgument);
+  o = BustOptions{};
+  o.mesh_resolution = 0;
+  EXPECT_THROW(Bust::Procedural(o), InvalidArgument);
+  EXPECT_THROW(BustDepthMap(Default(), 0), InvalidArgument);
+}
+
+TEST(BustProcedural, SharedAndConfigurable) {
+  // The same options give the same shared shape (no rebuild); other options move the surface.
+  const Bust a = Bust::Procedural();
+  EXPECT_EQ(a.Mesh().faces.size(), Default().Mesh().faces.size());
+  BustOptions o;
+  o.head_top_y = 1.90;
+  o.shoulder_half_width = 0.25;
+  o.mesh_resolution = 0.008;
+  const Bust b = Bust::Procedural(o);
+  EXPECT_NEAR(b.SignedDistance({0, 1.90, -0.008}), 0, 1.5e-3);
+  EXPECT_NEAR(Hit(b, {0.6, 1.45, -0.025}, {-1, 0, 0}).x(), 0.25, 0.006);
+}
+
+}  // namespace
+}  // namespace hairgan

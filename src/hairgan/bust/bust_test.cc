@@ -221,7 +221,9 @@ TEST(BustScalp, RootsOnScalpAndUniform) {
     const Vector3d rel = r.position - b.HeadCenter();
     EXPECT_NEAR(r.azimuth, std::atan2(rel.x(), rel.z()), 1e-9);
     EXPECT_NEAR(r.elevation, std::atan2(rel.y(), std::hypot(rel.x(), rel.z())), 1e-9);
-    if (std::abs(r.azimuth) < 0.3) EXPECT_GT(r.position.y(), brow_y + 0.02);  // forehead
+    if (std::abs(r.azimuth) < 0.3) {
+      EXPECT_GT(r.position.y(), brow_y + 0.02);  // forehead
+    }
     y_min = std::min(y_min, r.position.y());
     y_max = std::max(y_max, r.position.y());
   }
@@ -367,9 +369,15 @@ TEST(BustObj, RoundTrip) {
     // The procedural field is exact near its surface only and conservative (smaller) further out
     // (blends of analytic primitives); the loaded one is the exact distance to the mesh.
     const double e = loaded.SignedDistance(p);
-    if (std::abs(d) < 0.003) EXPECT_NEAR(e, d, 1e-3) << p.transpose();
-    if (std::abs(d) > 0.002) EXPECT_EQ(e > 0, d > 0) << p.transpose() << " " << d;
-    if (d > 0) EXPECT_GT(e, d - 1e-3) << p.transpose();
+    if (std::abs(d) < 0.003) {
+      EXPECT_NEAR(e, d, 1e-3) << p.transpose();
+    }
+    if (std::abs(d) > 0.002) {
+      EXPECT_EQ(e > 0, d > 0) << p.transpose() << " " << d;
+    }
+    if (d > 0) {
+      EXPECT_GT(e, d - 1e-3) << p.transpose();
+    }
   }
   // A point beside the neck that a race in the grid build once got wrong (inside instead of 19 mm
   // outside).

@@ -18,5 +18,6 @@ void AddOrientCommand(CLI::App& app);
 void AddModelInfoCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
+void AddBustCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

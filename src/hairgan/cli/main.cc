@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_EVALUATE
   hairgan::cli::AddEvaluateCommand(app);
 #endif
+#if HAIRGAN_COMMAND_BUST
+  hairgan::cli::AddBustCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,25 @@ struct Piece {
 static_assert(sizeof(Piece) == 32, "Piece should stay small");
 
 constexpr float kColorScale = 65535.0f;
+
+// A fixed-size array whose elements are left uninitialised: the large per-render buffers are
+// written in parallel right away, so zero-filling them first (and taking every page fault on one
+// thread) would only add serial time.
+template <typename T>
+class UninitializedArray {
+ public:
+  explicit UninitializedArray(size_t n) : data_(new T[n]), size_(n) {}
+  T* data() { return data_.get(); }
+  const T* data() const { return data_.get(); }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  T& operator[](size_t i) { return data_[i]; }
+  const T& operator[](size_t i) const { return data_[i]; }
+
+ private:
+  std::unique_ptr<T[]> data_;
+  size_t size_;
+};
 
 std::string Range(const char* field, double value, const char* range) {
   return std::string("RenderOptions.") + field + " = " + std::to_string(value) + " is outside " +
@@ -197,7 +217,7 @@ BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
 }
 
 // Projected pieces of all strands, in strand order (deterministic).
-std::vector<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
+UninitializedArray<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
   const ImageCamera camera(o.size);
   const double inv_pixel = 1.0 / camera.pixel_size();
   const double max_piece = o.max_piece_px;
@@ -217,7 +237,7 @@ std::vector<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
   for (int64_t i = 0; i < n_strands; ++i) offsets[i + 1] += offsets[i];
   CheckArgument(offsets.back() < (int64_t{1} << 32) - 1,
                 "hair model too large to render: " + std::to_string(offsets.back()) + " pieces");
-  std::vector<Piece> pieces(offsets.back());
+  UninitializedArray<Piece> pieces(offsets.back());
   const HairShading shading(o);
   ParallelFor(0, n_strands, [&](int64_t i) {
     const Strand& strand = hair.strands[i];
@@ -324,8 +344,8 @@ struct FrontDepthGrid {
   }
 };
 
-FrontDepthGrid MakeFrontDepthGrid(const std::vector<Piece>& pieces, int size, const BustLayer& bust,
-                                  bool occlude, float bias) {
+FrontDepthGrid MakeFrontDepthGrid(const UninitializedArray<Piece>& pieces, int size,
+                                  const BustLayer& bust, bool occlude, float bias) {
   FrontDepthGrid grid;
   grid.cell = std::max(1, static_cast<int>(std::lround(size / 128.0)));
   grid.n = (size + grid.cell - 1) / grid.cell;
@@ -435,7 +455,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
   options.Check();
   const int s = options.size;
   const BustLayer bust = RasteriseBust(options, bust_mesh);
-  const std::vector<Piece> pieces = MakePieces(options, hair);
+  const UninitializedArray<Piece> pieces = MakePieces(options, hair);
 
   // Line footprint: a strip of width w px (scaled from 1024) whose exact area coverage of each
   // pixel square is computed (StripCoverage), so a line's total opacity is w × its length at every
@@ -480,7 +500,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
     }
     tile_start[n_tiles] = total;
   }
-  std::vector<uint32_t> binned(tile_start[n_tiles]);
+  UninitializedArray<uint32_t> binned(tile_start[n_tiles]);
   ParallelFor(0, n_chunks, [&](int64_t c) {
     int64_t* next = cursor.data() + c * n_tiles;
     for (int64_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {

@@ -219,19 +219,42 @@ BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
 // Projected pieces of all strands, in strand order (deterministic).
 UninitializedArray<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
   const ImageCamera camera(o.size);
-  const double inv_pixel = 1.0 / camera.pixel_size();
   const double max_piece = o.max_piece_px;
   const int64_t n_strands = static_cast<int64_t>(hair.strands.size());
-  auto piece_count = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) -> int64_t {
-    const double len_px = std::hypot(double{b.x()} - a.x(), double{b.y()} - a.y()) * inv_pixel;
-    if (!(len_px > 1e-4)) return 0;  // seen end-on (or NaN): draws nothing
-    return static_cast<int64_t>(std::ceil(len_px / max_piece));
+  // Segments are clipped to the picture grown by a margin no line can reach across.
+  const double margin = 0.5 * o.hair_width_px * o.size / 1024.0 + 2.0;
+  const double lo = -margin, hi = o.size + margin;
+  // The part [t0, t1] of segment a → b whose projection lies in that square, and the number of
+  // pieces it is cut into (0: nothing to draw: end-on, outside, NaN or infinite).
+  struct Span {
+    double t0 = 0, t1 = 0;
+    int64_t pieces = 0;
+  };
+  auto span_of = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) -> Span {
+    const Eigen::Vector2d pa = camera.PointToPixel(a.cast<double>());
+    const Eigen::Vector2d d = camera.PointToPixel(b.cast<double>()) - pa;
+    const double len_px = d.norm();
+    if (!(len_px > 1e-4) || !std::isfinite(len_px)) return {};
+    double t0 = 0, t1 = 1;
+    for (int axis = 0; axis < 2; ++axis) {  // Liang–Barsky
+      if (d[axis] == 0) {
+        if (pa[axis] < lo || pa[axis] > hi) return {};
+        continue;
+      }
+      double ta = (lo - pa[axis]) / d[axis], tb = (hi - pa[axis]) / d[axis];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    const double clipped_px = (t1 - t0) * len_px;
+    if (!(clipped_px > 1e-4)) return {};
+    return {t0, t1, static_cast<int64_t>(std::ceil(clipped_px / max_piece))};
   };
   std::vector<int64_t> offsets(n_strands + 1, 0);
   ParallelFor(0, n_strands, [&](int64_t i) {
     const Strand& strand = hair.strands[i];
     int64_t count = 0;
-    for (size_t k = 1; k < strand.size(); ++k) count += piece_count(strand[k - 1], strand[k]);
+    for (size_t k = 1; k < strand.size(); ++k) count += span_of(strand[k - 1], strand[k]).pieces;
     offsets[i + 1] = count;
   });
   for (int64_t i = 0; i < n_strands; ++i) offsets[i + 1] += offsets[i];
@@ -251,12 +274,13 @@ UninitializedArray<Piece> MakePieces(const RenderOptions& o, const HairModel& ha
       const Eigen::Vector3d a = strand[k - 1].cast<double>();
       const Eigen::Vector3d b = strand[k].cast<double>();
       const double seg_len = (b - a).norm();
-      const int64_t count = piece_count(strand[k - 1], strand[k]);
+      const Span span = span_of(strand[k - 1], strand[k]);
+      const int64_t count = span.pieces;
       if (count > 0) {
         const Eigen::Vector3d t = (b - a) / seg_len;
         for (int64_t j = 0; j < count; ++j) {
-          const double f0 = static_cast<double>(j) / count;
-          const double f1 = static_cast<double>(j + 1) / count;
+          const double f0 = span.t0 + (span.t1 - span.t0) * j / count;
+          const double f1 = span.t0 + (span.t1 - span.t0) * (j + 1) / count;
           const Eigen::Vector3d p0 = a + f0 * (b - a);
           const Eigen::Vector3d p1 = a + f1 * (b - a);
           const double along = length > 0 ? (arc + 0.5 * (f0 + f1) * seg_len) / length : 1.0;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "hairgan/bust/bust.h"
@@ -303,9 +304,22 @@ TEST(RenderStrands, DegenerateInputsRenderNothing) {
   hair.strands.push_back(StraightStrand({0, 1.6, -0.1}, {0, 1.6, 0.1}, 5));  // end-on
   hair.strands.push_back(StraightStrand({5, 1.6, 0}, {6, 1.6, 0}, 5));       // off-image
   hair.strands.push_back({});                                                // empty
+  const float inf = std::numeric_limits<float>::infinity();
+  hair.strands.push_back({Eigen::Vector3f(0, 1.6f, 0), Eigen::Vector3f(inf, 1.6f, 0)});  // ∞
+  hair.strands.push_back({Eigen::Vector3f(0, 1.6f, 0), Eigen::Vector3f(NAN, 1.6f, 0)});  // NaN
   const RenderResult r = RenderStrands(o, hair);
   for (float m : r.mask.pixels) ASSERT_EQ(m, 0.0f);
   for (float d : r.direction.pixels) ASSERT_EQ(d, 0.0f);
+  // A strand from inside the picture to 1e30 m away is drawn (clipped), without blowing up.
+  HairModel far;
+  far.strands.push_back({Eigen::Vector3f(0, 1.6f, 0), Eigen::Vector3f(1e30f, 1.6f, 0)});
+  const RenderResult f = RenderStrands(o, far);
+  double total = 0;
+  for (float m : f.mask.pixels) total += m;
+  const ImageCamera camera(o.size);
+  const double visible_px = o.size - camera.PointToPixel({0, 1.6, 0}).x();
+  const double width_px = o.hair_width_px * o.size / 1024.0;
+  EXPECT_NEAR(total, width_px * visible_px, 0.05 * width_px * visible_px);
 }
 
 TEST(RenderOptions, CheckNamesTheBadField) {
@@ -430,6 +444,17 @@ TEST(RenderStrands, SyntheticHairdoCoversItsSilhouette) {
     co.columns = 4;
     MaybeWritePreview("hairdo_sheet", TileImages(sheet, co));
     WriteHairModel(std::string(std::getenv("HAIRGAN_RENDER_PREVIEW_DIR")) + "/hairdo.data", hair);
+    // A 200 × 200 crop of a 1024 render at the fringe, to look at the line quality.
+    RenderOptions big = o;
+    big.size = 1024;
+    const RenderResult b = RenderStrands(big, hair);
+    Image crop(200, 200, 3);
+    for (int v = 0; v < 200; ++v) {
+      for (int u = 0; u < 200; ++u) {
+        for (int k = 0; k < 3; ++k) crop.at(u, v, k) = b.color.at(600 + u, 560 + v, k);
+      }
+    }
+    MaybeWritePreview("hairdo_1024_crop", crop);
   }
 }
 

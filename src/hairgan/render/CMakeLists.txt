@@ -15,6 +15,9 @@ if(TARGET hairgan_bust)
 endif()
 
 set(HAIRGAN_RENDER_TEST_SOURCES render_test.cc views_test.cc contact_sheet_test.cc)
+if(TARGET hairgan_bust)
+  list(APPEND HAIRGAN_RENDER_TEST_SOURCES render_bust_test.cc)
+endif()
 hairgan_add_test(hairgan_render_test
   SOURCES ${HAIRGAN_RENDER_TEST_SOURCES}
   LIBS hairgan_render hairgan_io)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,25 @@ struct Piece {
 static_assert(sizeof(Piece) == 32, "Piece should stay small");
 
 constexpr float kColorScale = 65535.0f;
+
+// A fixed-size array whose elements are left uninitialised: the large per-render buffers are
+// written in parallel right away, so zero-filling them first (and taking every page fault on one
+// thread) would only add serial time.
+template <typename T>
+class UninitializedArray {
+ public:
+  explicit UninitializedArray(size_t n) : data_(new T[n]), size_(n) {}
+  T* data() { return data_.get(); }
+  const T* data() const { return data_.get(); }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  T& operator[](size_t i) { return data_[i]; }
+  const T& operator[](size_t i) const { return data_[i]; }
+
+ private:
+  std::unique_ptr<T[]> data_;
+  size_t size_;
+};
 
 std::string Range(const char* field, double value, const char* range) {
   return std::string("RenderOptions.") + field + " = " + std::to_string(value) + " is outside " +
@@ -197,27 +217,50 @@ BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
 }
 
 // Projected pieces of all strands, in strand order (deterministic).
-std::vector<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
+UninitializedArray<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
   const ImageCamera camera(o.size);
-  const double inv_pixel = 1.0 / camera.pixel_size();
   const double max_piece = o.max_piece_px;
   const int64_t n_strands = static_cast<int64_t>(hair.strands.size());
-  auto piece_count = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) -> int64_t {
-    const double len_px = std::hypot(double{b.x()} - a.x(), double{b.y()} - a.y()) * inv_pixel;
-    if (!(len_px > 1e-4)) return 0;  // seen end-on (or NaN): draws nothing
-    return static_cast<int64_t>(std::ceil(len_px / max_piece));
+  // Segments are clipped to the picture grown by a margin no line can reach across.
+  const double margin = 0.5 * o.hair_width_px * o.size / 1024.0 + 2.0;
+  const double lo = -margin, hi = o.size + margin;
+  // The part [t0, t1] of segment a → b whose projection lies in that square, and the number of
+  // pieces it is cut into (0: nothing to draw: end-on, outside, NaN or infinite).
+  struct Span {
+    double t0 = 0, t1 = 0;
+    int64_t pieces = 0;
+  };
+  auto span_of = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) -> Span {
+    const Eigen::Vector2d pa = camera.PointToPixel(a.cast<double>());
+    const Eigen::Vector2d d = camera.PointToPixel(b.cast<double>()) - pa;
+    const double len_px = d.norm();
+    if (!(len_px > 1e-4) || !std::isfinite(len_px)) return {};
+    double t0 = 0, t1 = 1;
+    for (int axis = 0; axis < 2; ++axis) {  // Liang–Barsky
+      if (d[axis] == 0) {
+        if (pa[axis] < lo || pa[axis] > hi) return {};
+        continue;
+      }
+      double ta = (lo - pa[axis]) / d[axis], tb = (hi - pa[axis]) / d[axis];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    const double clipped_px = (t1 - t0) * len_px;
+    if (!(clipped_px > 1e-4)) return {};
+    return {t0, t1, static_cast<int64_t>(std::ceil(clipped_px / max_piece))};
   };
   std::vector<int64_t> offsets(n_strands + 1, 0);
   ParallelFor(0, n_strands, [&](int64_t i) {
     const Strand& strand = hair.strands[i];
     int64_t count = 0;
-    for (size_t k = 1; k < strand.size(); ++k) count += piece_count(strand[k - 1], strand[k]);
+    for (size_t k = 1; k < strand.size(); ++k) count += span_of(strand[k - 1], strand[k]).pieces;
     offsets[i + 1] = count;
   });
   for (int64_t i = 0; i < n_strands; ++i) offsets[i + 1] += offsets[i];
   CheckArgument(offsets.back() < (int64_t{1} << 32) - 1,
                 "hair model too large to render: " + std::to_string(offsets.back()) + " pieces");
-  std::vector<Piece> pieces(offsets.back());
+  UninitializedArray<Piece> pieces(offsets.back());
   const HairShading shading(o);
   ParallelFor(0, n_strands, [&](int64_t i) {
     const Strand& strand = hair.strands[i];
@@ -231,12 +274,13 @@ std::vector<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
       const Eigen::Vector3d a = strand[k - 1].cast<double>();
       const Eigen::Vector3d b = strand[k].cast<double>();
       const double seg_len = (b - a).norm();
-      const int64_t count = piece_count(strand[k - 1], strand[k]);
+      const Span span = span_of(strand[k - 1], strand[k]);
+      const int64_t count = span.pieces;
       if (count > 0) {
         const Eigen::Vector3d t = (b - a) / seg_len;
         for (int64_t j = 0; j < count; ++j) {
-          const double f0 = static_cast<double>(j) / count;
-          const double f1 = static_cast<double>(j + 1) / count;
+          const double f0 = span.t0 + (span.t1 - span.t0) * j / count;
+          const double f1 = span.t0 + (span.t1 - span.t0) * (j + 1) / count;
           const Eigen::Vector3d p0 = a + f0 * (b - a);
           const Eigen::Vector3d p1 = a + f1 * (b - a);
           const double along = length > 0 ? (arc + 0.5 * (f0 + f1) * seg_len) / length : 1.0;
@@ -324,8 +368,8 @@ struct FrontDepthGrid {
   }
 };
 
-FrontDepthGrid MakeFrontDepthGrid(const std::vector<Piece>& pieces, int size, const BustLayer& bust,
-                                  bool occlude, float bias) {
+FrontDepthGrid MakeFrontDepthGrid(const UninitializedArray<Piece>& pieces, int size,
+                                  const BustLayer& bust, bool occlude, float bias) {
   FrontDepthGrid grid;
   grid.cell = std::max(1, static_cast<int>(std::lround(size / 128.0)));
   grid.n = (size + grid.cell - 1) / grid.cell;
@@ -435,7 +479,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
   options.Check();
   const int s = options.size;
   const BustLayer bust = RasteriseBust(options, bust_mesh);
-  const std::vector<Piece> pieces = MakePieces(options, hair);
+  const UninitializedArray<Piece> pieces = MakePieces(options, hair);
 
   // Line footprint: a strip of width w px (scaled from 1024) whose exact area coverage of each
   // pixel square is computed (StripCoverage), so a line's total opacity is w × its length at every
@@ -480,7 +524,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
     }
     tile_start[n_tiles] = total;
   }
-  std::vector<uint32_t> binned(tile_start[n_tiles]);
+  UninitializedArray<uint32_t> binned(tile_start[n_tiles]);
   ParallelFor(0, n_chunks, [&](int64_t c) {
     int64_t* next = cursor.data() + c * n_tiles;
     for (int64_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {

@@ -15,9 +15,11 @@ add_library(hairgan_dataset ${HAIRGAN_DATASET_SOURCES})
 target_include_directories(hairgan_dataset PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS})
 
-hairgan_add_test(hairgan_dataset_test
-  SOURCES test_hair.cc voxel_mask_test.cc voxelize_test.cc pose_test.cc
-  LIBS hairgan_dataset)
+set(HAIRGAN_DATASET_TESTS test_hair.cc voxel_mask_test.cc voxelize_test.cc pose_test.cc)
+if(TARGET hairgan_bust)
+  list(APPEND HAIRGAN_DATASET_TESTS voxelize_bust_test.cc)
+endif()
+hairgan_add_test(hairgan_dataset_test SOURCES ${HAIRGAN_DATASET_TESTS} LIBS hairgan_dataset)
 
 if(HAIRGAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)

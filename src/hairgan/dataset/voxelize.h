@@ -95,8 +95,9 @@ Volume VoxelizeStrandsExcluding(const VoxelizeOptions& options, const HairModel&
 
 // Voxels of `grid` whose centre lies inside the bust (SignedDistance < 0). Evaluates the signed
 // distance hierarchically (blocks whose centre is farther from the surface than their half
-// diagonal are decided at once), valid because the distance is exact near the surface and a
-// conservative bound away from it (bust/bust.h).
+// diagonal plus half a voxel are decided at once), valid because the distance is exact near the
+// surface and a conservative bound away from it (bust/bust.h); the half-voxel slack absorbs small
+// errors of an approximate distance.
 VoxelMask BustMask(const Bust& bust, const VoxelGrid& grid);
 
 }  // namespace hairgan

@@ -21,7 +21,8 @@ void MaskBlock(const Bust& bust, const VoxelGrid& grid, int d0, int h0, int w0, 
     const Eigen::Vector3d lo = grid.VoxelCenter(d0, h0, w0);
     const Eigen::Vector3d hi = grid.VoxelCenter(d1 - 1, h1 - 1, w1 - 1);
     const Eigen::Vector3d centre = 0.5 * (lo + hi);
-    const double reach = 0.5 * (hi - lo).norm() * (1 + 1e-9) + 1e-12;
+    // Half a voxel of slack covers small errors of an approximate (e.g. grid-sampled) distance.
+    const double reach = 0.5 * (hi - lo).norm() + 0.5 * grid.step();
     const double sd = bust.SignedDistance(centre);
     if (sd > reach || sd < -reach) {
       const uint8_t value = sd < 0;

@@ -97,29 +97,35 @@ TEST(VoxelizeTest, ArcDirectionFollowsTheTangentRootToTip) {
   }
   HairModel hair;
   hair.strands.push_back(s);
-  const Volume v = VoxelizeStrandsExcluding({}, hair, grid, NoExclusion(grid));
-  double sum = 0, worst = 0;
-  int64_t count = 0;
-  for (int d = 0; d < grid.depth(); ++d) {
-    for (int h = 0; h < grid.height(); ++h) {
-      for (int w = 0; w < grid.width(); ++w) {
-        if (!v.Occupied(d, h, w)) continue;
-        const Eigen::Vector3d p = grid.VoxelCenter(d, h, w) - c;
-        const double t = std::atan2(p.x(), p.y());
-        if (t < 0.05 || t > M_PI - 0.05) continue;  // leave out the two ends
-        const Eigen::Vector3d tangent(std::cos(t), -std::sin(t), 0);
-        const double e = AngleDeg(v.Vector(d, h, w).cast<double>(), tangent);
-        sum += e;
-        worst = std::max(worst, e);
-        ++count;
+  for (const double merge_angle : {3.0, 0.0}) {
+    VoxelizeOptions options;
+    options.merge_angle_deg = merge_angle;
+    const Volume v = VoxelizeStrandsExcluding(options, hair, grid, NoExclusion(grid));
+    double sum = 0, worst = 0;
+    int64_t count = 0;
+    for (int d = 0; d < grid.depth(); ++d) {
+      for (int h = 0; h < grid.height(); ++h) {
+        for (int w = 0; w < grid.width(); ++w) {
+          if (!v.Occupied(d, h, w)) continue;
+          const Eigen::Vector3d p = grid.VoxelCenter(d, h, w) - c;
+          const double t = std::atan2(p.x(), p.y());
+          if (t < 0.05 || t > M_PI - 0.05) continue;  // leave out the two ends
+          const Eigen::Vector3d tangent(std::cos(t), -std::sin(t), 0);
+          const double e = AngleDeg(v.Vector(d, h, w).cast<double>(), tangent);
+          sum += e;
+          worst = std::max(worst, e);
+          ++count;
+        }
       }
     }
+    std::printf(
+        "arc (merge angle %.0f deg): %lld voxels, mean angle error %.2f deg, worst %.2f deg\n",
+        merge_angle, static_cast<long long>(count), sum / count, worst);
+    EXPECT_GT(count, 40);
+    // Merging runs of segments into chords costs at most about the merge angle.
+    EXPECT_LT(sum / count, merge_angle > 0 ? 1.5 : 0.1);
+    EXPECT_LT(worst, merge_angle > 0 ? 4.0 : 0.5);
   }
-  std::printf("arc: %lld voxels, mean angle error %.2f deg, worst %.2f deg\n",
-              static_cast<long long>(count), sum / count, worst);
-  EXPECT_GT(count, 40);
-  EXPECT_LT(sum / count, 2.0);
-  EXPECT_LT(worst, 8.0);
 }
 
 TEST(VoxelizeTest, OpposingStrandsCancelAndAreFilledFromNeighbours) {

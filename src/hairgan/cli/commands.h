@@ -11,5 +11,6 @@ namespace hairgan::cli {
 
 void AddVersionCommand(CLI::App& app);
 void AddBustCommand(CLI::App& app);
+void AddVoxelizeCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

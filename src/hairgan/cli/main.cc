@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&]() { hairgan::SetThreadCount(threads); });
   hairgan::cli::AddVersionCommand(app);
   hairgan::cli::AddBustCommand(app);
+  hairgan::cli::AddVoxelizeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,5 +19,6 @@ void AddModelInfoCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddBustCommand(CLI::App& app);
+void AddVoxelizeCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

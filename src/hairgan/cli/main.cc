@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_BUST
   hairgan::cli::AddBustCommand(app);
 #endif
+#if HAIRGAN_COMMAND_VOXELIZE
+  hairgan::cli::AddVoxelizeCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

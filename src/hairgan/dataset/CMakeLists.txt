@@ -1,26 +1,35 @@
-# dataset: voxelisation of strands into orientation volumes, training poses, sample files
-# (DESIGN.md §3, §6).
+# dataset: voxelisation of strands into orientation volumes, training poses, sample files and
+# (with the vision layers) training pairs (DESIGN.md §3, §6).
+#
+# The reading side (samples.cc: manifests, sample files) and the voxeliser need only core and bust,
+# so the training-only build (HAIRGAN_WITH_VISION=OFF) keeps them; making pairs needs the
+# renderer and the orientation code (orient uses OpenCV), so pairs.cc and dataset_builder.cc are
+# built only when the orient layer is.
 set(HAIRGAN_DATASET_SOURCES
   pose.cc
+  pose_bust.cc
   samples.cc
   volume_preview.cc
   voxel_mask.cc
   voxelize.cc
+  voxelize_bust.cc
 )
-set(HAIRGAN_DATASET_LIBS hairgan_core)
-# The bust-dependent functions (BustMask, VoxelizeStrands, PoseBust) need the bust layer.
-if(TARGET hairgan_bust)
-  list(APPEND HAIRGAN_DATASET_SOURCES pose_bust.cc voxelize_bust.cc)
-  list(APPEND HAIRGAN_DATASET_LIBS hairgan_bust)
+set(HAIRGAN_DATASET_LIBS hairgan_core hairgan_bust)
+if(TARGET hairgan_orient)
+  list(APPEND HAIRGAN_DATASET_SOURCES pairs.cc dataset_builder.cc)
+  list(APPEND HAIRGAN_DATASET_LIBS hairgan_orient hairgan_render hairgan_io)
 endif()
 add_library(hairgan_dataset ${HAIRGAN_DATASET_SOURCES})
 target_include_directories(hairgan_dataset PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS}
   PRIVATE nlohmann_json::nlohmann_json)
 
-hairgan_add_test(hairgan_dataset_test
-  SOURCES test_hair.cc voxel_mask_test.cc voxelize_test.cc pose_test.cc samples_test.cc
-  LIBS hairgan_dataset)
+set(HAIRGAN_DATASET_TESTS test_hair.cc voxel_mask_test.cc voxelize_test.cc voxelize_bust_test.cc
+  pose_test.cc samples_test.cc)
+if(TARGET hairgan_orient)
+  list(APPEND HAIRGAN_DATASET_TESTS pairs_test.cc)
+endif()
+hairgan_add_test(hairgan_dataset_test SOURCES ${HAIRGAN_DATASET_TESTS} LIBS hairgan_dataset)
 
 if(HAIRGAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -1,0 +1,410 @@
+#include "hairgan/hairgen/generate_hairstyle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "hairgan/core/model_space.h"
+#include "hairgan/core/random.h"
+#include "hairgan/core/threads.h"
+
+namespace hairgan {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+double Clamp01(double x) { return std::min(1.0, std::max(0.0, x)); }
+double SmoothStep(double a, double b, double x) {
+  const double t = Clamp01((x - a) / (b - a));
+  return t * t * (3 - 2 * t);
+}
+Vec3 Tangential(const Vec3& v, const Vec3& n) { return v - v.dot(n) * n; }
+Vec3 SafeNormalized(const Vec3& v, const Vec3& fallback) {
+  const double norm = v.norm();
+  return norm > 1e-12 ? Vec3(v / norm) : fallback;
+}
+
+// The head frame and the regions derived from the bust's landmarks and scalp.
+struct HeadFrame {
+  Vec3 centre;           // head centre (model space)
+  Eigen::Matrix3d axes;  // columns: the bust's x, y, z axes in model space (posed)
+  // Face zone, in head-local coordinates (relative to centre, along axes):
+  double brow_y = 0;  // top of the eyebrows
+  double chin_y = 0;  // chin
+  double face_half_width = 0;
+  double face_front_z = 0;    // points with z above this are in front of the face plane
+  double chin_world_y = 0;    // chin height in model space
+  double shell_bottom_y = 0;  // local y below which the shell constraint does not apply (ears)
+  Vec3 whorl;                 // crown whorl, local
+  // Lowest scalp elevation per azimuth bin (the hairline), kAzimuthBins bins over [−π, π).
+  static constexpr int kAzimuthBins = 36;
+  double hairline[kAzimuthBins];
+
+  Vec3 Local(const Vec3& p) const { return axes.transpose() * (p - centre); }
+  Vec3 World(const Vec3& l) const { return centre + axes * l; }
+  double Hairline(double azimuth) const {
+    int bin = static_cast<int>(std::floor((azimuth + M_PI) / (2 * M_PI) * kAzimuthBins));
+    return hairline[std::min(kAzimuthBins - 1, std::max(0, bin))];
+  }
+  bool InFace(const Vec3& l) const {
+    return l.z() > face_front_z && std::abs(l.x()) < face_half_width && l.y() < brow_y &&
+           l.y() > chin_y - 0.04;
+  }
+};
+
+HeadFrame MakeHeadFrame(const Bust& bust, const std::vector<ScalpPoint>& roots) {
+  HeadFrame f;
+  f.centre = bust.HeadCenter();
+  f.axes = bust.pose().linear();
+  const std::vector<Vec3> marks = bust.Landmarks();
+  std::vector<Vec3> local(marks.size());
+  for (size_t i = 0; i < marks.size(); ++i) local[i] = f.Local(marks[i]);
+  f.brow_y = -1e9;
+  for (int i = 17; i <= 26; ++i) f.brow_y = std::max(f.brow_y, local[i].y());
+  f.chin_y = local[8].y();
+  f.chin_world_y = marks[8].y();
+  f.face_half_width = 0;
+  for (int i = 0; i <= 16; ++i)
+    f.face_half_width = std::max(f.face_half_width, std::abs(local[i].x()));
+  f.face_front_z = std::max(local[0].z(), local[16].z());
+  f.shell_bottom_y = std::min(local[0].y(), local[16].y());
+  for (double& h : f.hairline) h = M_PI / 2;
+  for (const ScalpPoint& r : roots) {
+    int bin =
+        static_cast<int>(std::floor((r.azimuth + M_PI) / (2 * M_PI) * HeadFrame::kAzimuthBins));
+    bin = std::min(HeadFrame::kAzimuthBins - 1, std::max(0, bin));
+    f.hairline[bin] = std::min(f.hairline[bin], r.elevation);
+  }
+  // Fill empty bins from neighbours (few roots).
+  for (int pass = 0; pass < HeadFrame::kAzimuthBins; ++pass)
+    for (int b = 0; b < HeadFrame::kAzimuthBins; ++b)
+      if (f.hairline[b] >= M_PI / 2) {
+        const double l = f.hairline[(b + HeadFrame::kAzimuthBins - 1) % HeadFrame::kAzimuthBins];
+        const double r = f.hairline[(b + 1) % HeadFrame::kAzimuthBins];
+        f.hairline[b] = std::min(l, r);
+      }
+  // Whorl: the root nearest the top-back direction.
+  const Vec3 want = Vec3(0, 0.8, -0.6).normalized();
+  double best = -2;
+  f.whorl = Vec3(0, 0.1, -0.05);
+  for (const ScalpPoint& r : roots) {
+    const Vec3 l = f.Local(r.position);
+    const double c = l.normalized().dot(want);
+    if (c > best) best = c, f.whorl = l;
+  }
+  return f;
+}
+
+// Per-strand plan decided at the root.
+struct StrandPlan {
+  Vec3 root, normal, direction;  // model space
+  double length = 0;             // m, maximum centre-line length
+  double margin = 0;             // m, distance kept from the bust once away from the root
+  double shell = 0;              // m, over the upper head the strand stays within margin + shell
+  double side = 1;               // ±1: which side of the face the strand stays on
+  double shoulder_side = -1;     // +1: slides in front of the shoulders, −1 behind
+  bool fringe = false;
+  double fringe_gap = 0;  // m, a fringe strand stops this far above the brows
+};
+
+// Strand length per unit of centre-line length added by curls (helix) and waves (sine).
+double CurlLengthFactor(const HairstyleParams& p) {
+  const double c = 2 * M_PI * p.curl_radius / p.curl_pitch;
+  const double w = 2 * M_PI * p.wave_amplitude / p.wave_period;
+  return std::sqrt(1 + c * c + 0.5 * w * w);
+}
+
+StrandPlan PlanStrand(const HairstyleParams& p, const HeadFrame& f, const ScalpPoint& root,
+                      Rng& rng) {
+  StrandPlan plan;
+  plan.root = root.position;
+  plan.normal = root.normal;
+  const Vec3 l = f.Local(root.position);
+  const Vec3 ex = f.axes.col(0), ez = f.axes.col(2);
+  const Vec3 n = root.normal;
+  const Vec3 down(0, -1, 0);
+  const double az = root.azimuth, el = root.elevation;
+  const double hairline = f.Hairline(az);
+  // Height on the head: 0 at the hairline, 1 at the top.
+  const double h = Clamp01((el - hairline) / std::max(0.2, M_PI / 2 - hairline));
+  const double front = std::max(0.0, std::cos(az));
+  const bool front_zone = std::abs(az) < p.fringe_width && el < hairline + 0.5 && l.z() > 0;
+  plan.fringe = p.front == Front::kFringe && front_zone;
+  // Without a part, a "natural" front is combed back too (only a fringe falls forward).
+  const bool swept =
+      (p.front == Front::kSweptBack || (p.front == Front::kNatural && p.part == Part::kNone)) &&
+      (std::abs(az) < 1.3 || h > 0.6) && l.z() > f.whorl.z();
+
+  // Length map.
+  const double wb = std::max(0.0, -std::cos(az)), ws = std::abs(std::sin(az)), wf = front;
+  const double low =
+      (wb * p.length_nape + ws * p.length_side + wf * p.length_front) / (wb + ws + wf + 1e-9);
+  double factor = low + (1 - low) * SmoothStep(0, 1, h);
+  factor *= std::max(0.5, 1 + p.length_jitter * rng.Normal());
+  plan.length = p.length_top * factor / CurlLengthFactor(p);
+  if (plan.fringe) {
+    plan.length = p.fringe_length * rng.Uniform(0.85, 1.1);
+    plan.fringe_gap = rng.Uniform(0.004, 0.014);
+  }
+
+  // Combing direction on the scalp.
+  const Vec3 down_t = Tangential(down, n);
+  Vec3 comb;
+  double lift = p.lift * rng.Uniform(0.7, 1.3);
+  const Vec3 whorl_away = SafeNormalized(Tangential(f.axes * (l - f.whorl), n), down_t);
+  if (plan.fringe) {
+    comb = Tangential(ez, n).normalized() * 1.0 + 0.3 * down_t;
+  } else if (swept) {
+    comb = Tangential(-ez, n) + 0.4 * down_t;
+    if (p.front == Front::kSweptBack) lift += 0.25;
+  } else if (front_zone) {
+    // Natural front: away from the part (or the mid-line) and slightly back, off the face.
+    const double sign = l.x() - (p.part == Part::kNone ? 0.0 : p.part_offset) >= 0 ? 1 : -1;
+    comb = 2.0 * Tangential(sign * ex, n) + 0.7 * Tangential(-ez, n) + 0.3 * down_t;
+  } else if (p.part == Part::kNone) {
+    comb = whorl_away + 0.6 * down_t;
+  } else {
+    const double dx = l.x() - p.part_offset;
+    const double sign = dx >= 0 ? 1 : -1;
+    const Vec3 away = Tangential(sign * ex, n);
+    // Along the part (in front of the whorl) hair goes sideways; behind it radiates from the whorl.
+    const double behind = SmoothStep(0.0, 0.04, f.whorl.z() - l.z());
+    const double top = SmoothStep(0.2, 0.8, h);
+    comb = (1 - behind) * (down_t + 2.0 * top * away) + behind * (whorl_away + 0.6 * down_t);
+    if (std::abs(dx) < 0.012 && behind < 0.5) lift *= 0.4;  // a flat, visible part
+  }
+  if (!plan.fringe && (l.z() > 0 || (l.z() > f.whorl.z() && p.front != Front::kFringe))) {
+    // Only the fringe is combed towards the face.
+    const Vec3 ez_t = Tangential(ez, n);
+    comb -= std::max(0.0, comb.dot(ez)) * ez_t + 0.3 * ez_t;
+  }
+  comb = SafeNormalized(comb, SafeNormalized(down_t, ez));
+  plan.direction = SafeNormalized(std::cos(lift) * comb + std::sin(lift) * n, n);
+  // Upper layers keep further off the head.
+  plan.margin = 0.002 + p.volume * SmoothStep(0, 1, h) * rng.Uniform(0.5, 0.9);
+  plan.shell = 0.002 + 0.3 * p.volume + 0.006 * std::sin(std::min(lift, 1.2));
+  plan.side = l.x() >= 0 ? 1 : -1;
+  plan.shoulder_side = std::abs(az) < rng.Uniform(1.2, 1.8) ? 1 : -1;
+  return plan;
+}
+
+double CutHeight(const HairstyleParams& p, const Vec3& l) {
+  if (p.cut_y == 0) return -1e9;
+  double y = p.cut_y;
+  y -= p.cut_front_drop * SmoothStep(-0.04, 0.10, l.z());
+  y -= p.cut_u_shape * SmoothStep(0.0, 0.12, -l.z()) * std::exp(-(l.x() * l.x()) / (0.1 * 0.1));
+  return y;
+}
+
+// Grows the centre line (step-wise), then resamples it to `points` points by arc length.
+std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, const Bust& bust,
+                                 const StrandPlan& plan, int points) {
+  const double step = std::min(0.005, std::max(0.0015, plan.length / 80));
+  const double bend = p.gravity / p.stiffness;  // 1/m
+  const Vec3 gravity(0, -1, 0);
+  const Vec3 ez = f.axes.col(2);
+  std::vector<Vec3> line{plan.root};
+  Vec3 pos = plan.root, dir = plan.direction;
+  double s = 0;
+  while (s + 1e-9 < plan.length) {
+    const double h = std::min(step, plan.length - s);
+    dir = SafeNormalized(dir + h * bend * (gravity - gravity.dot(dir) * dir), gravity);
+    Vec3 next = pos + h * dir;
+    const double margin = 0.002 + (plan.margin - 0.002) * SmoothStep(0, 0.03, s + h);
+    bool contact = false;
+    const double sd = bust.SignedDistance(next);
+    if (sd < margin) {
+      next = bust.PushOutside(next, margin);
+      contact = true;
+    } else if (sd > margin + plan.shell && f.Local(next).y() > f.shell_bottom_y) {
+      // Styled hair over the upper head stays in a shell: it lies on the layers below.
+      const Vec3 normal = bust.Normal(next);
+      if (normal.dot(f.axes.col(1)) > -0.15) next -= (sd - margin - plan.shell) * normal;
+    }
+    Vec3 l = f.Local(next);
+    if (plan.fringe) {
+      if (l.y() < f.brow_y + plan.fringe_gap && l.z() > f.face_front_z - 0.03 && s > 0.01) break;
+    }
+    if (f.InFace(l) && !(plan.fringe && l.y() > f.brow_y)) {
+      // Hair coming down over the middle of the forehead ends above the brows (it joins the
+      // fringe); hair at the sides of the face is pushed out sideways.
+      if (std::abs(l.x()) < 0.75 * f.face_half_width && f.Local(pos).y() >= f.brow_y && s > 0.01)
+        break;
+      l.x() = plan.side * (f.face_half_width + 0.003);
+      next = f.World(l);
+      contact = true;
+    }
+    dir = SafeNormalized(next - pos, dir);
+    if (contact && next.y() < f.chin_world_y) {
+      // Resting on the shoulders: slide to the front or the back instead of along them.
+      dir = SafeNormalized(dir + 0.6 * plan.shoulder_side * ez, dir);
+    }
+    next = pos + h * dir;
+    if (bust.SignedDistance(next) < margin) next = bust.PushOutside(next, margin);
+    if (next.y() < ModelBox::Origin().y() + 0.005) break;
+    s += (next - pos).norm();
+    pos = next;
+    line.push_back(pos);
+    if (s > 0.02 && pos.y() < CutHeight(p, f.Local(pos))) break;
+  }
+  // Resample by arc length.
+  std::vector<double> arc(line.size(), 0.0);
+  for (size_t i = 1; i < line.size(); ++i) arc[i] = arc[i - 1] + (line[i] - line[i - 1]).norm();
+  std::vector<Vec3> out(points);
+  const double total = arc.back();
+  size_t k = 0;
+  for (int j = 0; j < points; ++j) {
+    const double t = total * j / (points - 1);
+    while (k + 2 < line.size() && arc[k + 1] < t) ++k;
+    if (line.size() == 1) {
+      out[j] = line[0];
+      continue;
+    }
+    const double seg = arc[k + 1] - arc[k];
+    const double a = seg > 0 ? Clamp01((t - arc[k]) / seg) : 0;
+    out[j] = line[k] + a * (line[k + 1] - line[k]);
+  }
+  return out;
+}
+
+// Point of a polyline with equal spacing at arc length s (clamped to its ends).
+Vec3 AtArcLength(const std::vector<Vec3>& line, double spacing, double s) {
+  if (spacing <= 0) return line.front();
+  const double u = std::max(0.0, s / spacing);
+  const size_t i = std::min(line.size() - 2, static_cast<size_t>(u));
+  const double a = std::min(1.0, u - i);
+  return line[i] + a * (line[i + 1] - line[i]);
+}
+
+}  // namespace
+
+HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
+  params.Check();
+  const HairstyleParams& p = params;
+  const int n = p.strand_count, points = p.points_per_strand;
+  const std::vector<ScalpPoint> roots = bust.SampleScalp(n, p.seed ^ 0x5ca1bULL);
+  const HeadFrame frame = MakeHeadFrame(bust, roots);
+
+  // 1–2. Plans and centre lines.
+  std::vector<StrandPlan> plans(n);
+  std::vector<std::vector<Vec3>> centre(n);
+  ParallelFor(0, n, [&](int64_t i) {
+    Rng rng = Rng::ForTask(p.seed, static_cast<uint64_t>(i));
+    plans[i] = PlanStrand(p, frame, roots[i], rng);
+    centre[i] = GrowCentreLine(p, frame, bust, plans[i], points);
+  });
+  std::vector<double> spacing(n);
+  for (int i = 0; i < n; ++i) {
+    double len = 0;
+    for (int j = 1; j < points; ++j) len += (centre[i][j] - centre[i][j - 1]).norm();
+    spacing[i] = len / (points - 1);
+  }
+
+  // 3. Clump guides: the first clump_count strands (roots are spread uniformly, in random order
+  // for the procedural bust's sampler, so any subset is spread too); each strand joins the nearest.
+  const int clumps = std::min(p.clump_count, n);
+  std::vector<int> clump_of(n, -1);
+  if (clumps > 0) {
+    Rng pick(p.seed ^ 0xc1c1ULL);
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    for (int i = 0; i < clumps; ++i) std::swap(order[i], order[i + pick.UniformInt(n - i)]);
+    std::vector<int> guides(order.begin(), order.begin() + clumps);
+    ParallelFor(0, n, [&](int64_t i) {
+      double best = std::numeric_limits<double>::max();
+      for (int c = 0; c < clumps; ++c) {
+        const double d = (roots[guides[c]].position - roots[i].position).squaredNorm();
+        if (d < best) best = d, clump_of[i] = guides[c];
+      }
+      if (best > 0.04 * 0.04 || plans[clump_of[i]].fringe != plans[i].fringe) clump_of[i] = -1;
+    });
+  }
+
+  // 4–5. Clumping, waves, curls, frizz, final collision.
+  HairModel model;
+  model.strands.resize(n);
+  ParallelFor(0, n, [&](int64_t i) {
+    Rng rng = Rng::ForTask(p.seed ^ 0xf122ULL, static_cast<uint64_t>(i));
+    const int g = clump_of[i];
+    Rng clump_rng = Rng::ForTask(p.seed ^ 0xc0ffeeULL, static_cast<uint64_t>(g < 0 ? n + i : g));
+    const double clump_phase = clump_rng.Uniform(0, 2 * M_PI);
+    const double clump_radius = clump_rng.Uniform(0.8, 1.2);
+    std::vector<Vec3> line = centre[i];
+    const double len = spacing[i] * (points - 1);
+    if (g >= 0 && g != i && p.clump_strength > 0) {
+      for (int j = 1; j < points; ++j) {
+        const double t = static_cast<double>(j) / (points - 1);
+        const double w = p.clump_strength * SmoothStep(p.clump_start, 1.0, t);
+        if (w <= 0) continue;
+        const Vec3 target = AtArcLength(centre[g], spacing[g], j * spacing[i]);
+        line[j] += w * (target - line[j]);
+      }
+    }
+    std::vector<Vec3> out = line;
+    if (p.wave_amplitude > 0 || p.curl_radius > 0) {
+      // Parallel-transport frame along the clumped centre line.
+      Vec3 outward = SafeNormalized(line[0] - frame.centre, plans[i].normal);
+      Vec3 tangent = SafeNormalized(line[1] - line[0], plans[i].direction);
+      Vec3 u =
+          SafeNormalized(tangent.cross(outward), SafeNormalized(tangent.unitOrthogonal(), outward));
+      const double phase = clump_phase + rng.Uniform(-0.3, 0.3);
+      const double radius = p.curl_radius * clump_radius * rng.Uniform(0.9, 1.1);
+      const double amplitude = p.wave_amplitude * clump_radius;
+      for (int j = 1; j < points; ++j) {
+        const Vec3 t_j = SafeNormalized(line[std::min(j + 1, points - 1)] - line[j - 1], tangent);
+        u = SafeNormalized(u - u.dot(t_j) * t_j, t_j.unitOrthogonal());
+        const Vec3 v = t_j.cross(u);
+        const double s = j * spacing[i];
+        const double ramp = SmoothStep(0, std::max(1e-3, p.curl_start), s);
+        Vec3 offset = Vec3::Zero();
+        if (radius > 0) {
+          const double a = phase + 2 * M_PI * s / p.curl_pitch;
+          offset += ramp * radius * (std::cos(a) * u + std::sin(a) * v);
+        }
+        if (amplitude > 0) {
+          const double a = phase + 2 * M_PI * s / p.wave_period;
+          offset += ramp * amplitude * std::sin(a) * (0.9 * u + 0.3 * v);
+        }
+        out[j] = line[j] + offset;
+      }
+    }
+    if (p.frizz > 0) {
+      Vec3 noise = Vec3::Zero();
+      for (int j = 1; j < points; ++j) {
+        const Vec3 kick(rng.Normal(), rng.Normal(), rng.Normal());
+        noise = 0.85 * noise + 0.5 * kick;
+        const double t = static_cast<double>(j) / (points - 1);
+        out[j] += p.frizz * std::pow(t, 1.5) * noise;
+      }
+    }
+    Strand& strand = model.strands[i];
+    strand.resize(points);
+    strand[0] = roots[i].position.cast<float>();
+    for (int j = 1; j < points; ++j) {
+      Vec3 q = out[j];
+      for (int k = 0; k < 4 && bust.SignedDistance(q) < kHairBustMargin; ++k)
+        q = bust.PushOutside(q, kHairBustMargin + 0.0005);
+      Vec3 l = frame.Local(q);
+      if (frame.InFace(l) && !(plans[i].fringe && l.y() > frame.brow_y)) {
+        l.x() = (l.x() >= 0 ? 1 : -1) * (frame.face_half_width + 0.003);
+        q = frame.World(l);
+        for (int k = 0; k < 4 && bust.SignedDistance(q) < kHairBustMargin; ++k)
+          q = bust.PushOutside(q, kHairBustMargin + 0.0005);
+      }
+      strand[j] = q.cast<float>();
+    }
+    (void)len;
+  });
+  return model;
+}
+
+HairModel MirrorHairModel(const HairModel& model) {
+  HairModel out = model;
+  for (Strand& s : out.strands)
+    for (Eigen::Vector3f& q : s) q.x() = -q.x();
+  return out;
+}
+
+}  // namespace hairgan

@@ -10,8 +10,8 @@ else()
 endif()
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hairgan/cli/version.h @ONLY)
 
-set(HAIRGAN_CLI_SOURCES main.cc version_command.cc)
-set(HAIRGAN_CLI_LIBS hairgan_core CLI11::CLI11)
+set(HAIRGAN_CLI_SOURCES main.cc version_command.cc hairstyles_command.cc)
+set(HAIRGAN_CLI_LIBS hairgan_core CLI11::CLI11 hairgan_hairgen hairgan_io)
 
 add_executable(hairgan ${HAIRGAN_CLI_SOURCES})
 target_include_directories(hairgan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -10,5 +10,6 @@
 namespace hairgan::cli {
 
 void AddVersionCommand(CLI::App& app);
+void AddHairstylesCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "Worker threads (0 = all cores)")->default_val(0);
   app.parse_complete_callback([&]() { hairgan::SetThreadCount(threads); });
   hairgan::cli::AddVersionCommand(app);
+  hairgan::cli::AddHairstylesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,6 +10,7 @@
 namespace hairgan::cli {
 
 void AddVersionCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 void AddHairstylesCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

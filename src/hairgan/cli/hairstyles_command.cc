@@ -9,9 +9,11 @@
 #include "hairgan/core/progress.h"
 #include "hairgan/hairgen/generate_hairstyle.h"
 #include "hairgan/hairgen/hairstyle_params.h"
-#include "hairgan/hairgen/splat_preview.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/usc_data.h"
+#include "hairgan/render/contact_sheet.h"
+#include "hairgan/render/render.h"
+#include "hairgan/render/views.h"
 
 namespace hairgan::cli {
 
@@ -44,6 +46,17 @@ std::string IndexedName(int k, const char* suffix) {
   char name[64];
   std::snprintf(name, sizeof name, "hairstyle_%05d%s", k, suffix);
   return name;
+}
+
+// Front, right side and back renders (render layer) side by side.
+Image Preview(const HairModel& model, const Bust& bust, int size) {
+  RenderOptions render;
+  render.size = size;
+  std::vector<Image> pictures;
+  for (const RenderResult& r :
+       RenderViews(render, model, &bust, {View::kFront, View::kRight, View::kBack}))
+    pictures.push_back(r.color);
+  return TileImages(pictures);
 }
 
 void RunHairstyles(const HairstylesOptions& options) {
@@ -81,7 +94,7 @@ void RunHairstyles(const HairstylesOptions& options) {
       entry["params"] = ToJson(params);
       if (options.preview) {
         const std::string png = IndexedName(k, (std::string(suffix) + ".png").c_str());
-        WritePng(options.output + "/" + png, SplatPreview(m, bust, options.preview_size));
+        WritePng(options.output + "/" + png, Preview(m, bust, options.preview_size));
         entry["preview"] = png;
       }
       list.push_back(entry);
@@ -120,7 +133,8 @@ void AddHairstylesCommand(CLI::App& app) {
   cmd->add_flag("--mirror", options->mirror,
                 "Also write each hairstyle's mirror image (x -> -x) as hairstyle_K_mirror.data");
   cmd->add_flag("!--no-preview", options->preview, "Do not write the preview PNGs");
-  cmd->add_option("--preview-size", options->preview_size, "Preview panel size in pixels")
+  cmd->add_option("--preview-size", options->preview_size,
+                  "Preview size per view, pixels (front, right, back side by side)")
       ->default_val(256);
   cmd->callback([options]() { RunHairstyles(*options); });
 }

@@ -332,7 +332,6 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
     const double clump_phase = clump_rng.Uniform(0, 2 * M_PI);
     const double clump_radius = clump_rng.Uniform(0.8, 1.2);
     std::vector<Vec3> line = centre[i];
-    const double len = spacing[i] * (points - 1);
     if (g >= 0 && g != i && p.clump_strength > 0) {
       for (int j = 1; j < points; ++j) {
         const double t = static_cast<double>(j) / (points - 1);
@@ -388,14 +387,19 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
         q = bust.PushOutside(q, kHairBustMargin + 0.0005);
       Vec3 l = frame.Local(q);
       if (frame.InFace(l) && !(plans[i].fringe && l.y() > frame.brow_y)) {
-        l.x() = (l.x() >= 0 ? 1 : -1) * (frame.face_half_width + 0.003);
-        q = frame.World(l);
+        // Clumping, curls or frizz moved the point onto the face: fall back to the grown centre
+        // line there (it keeps off the face), or push it sideways if even that is on the face.
+        q = centre[i][j];
+        l = frame.Local(q);
+        if (frame.InFace(l) && !(plans[i].fringe && l.y() > frame.brow_y)) {
+          l.x() = (l.x() >= 0 ? 1 : -1) * (frame.face_half_width + 0.003);
+          q = frame.World(l);
+        }
         for (int k = 0; k < 4 && bust.SignedDistance(q) < kHairBustMargin; ++k)
           q = bust.PushOutside(q, kHairBustMargin + 0.0005);
       }
       strand[j] = q.cast<float>();
     }
-    (void)len;
   });
   return model;
 }

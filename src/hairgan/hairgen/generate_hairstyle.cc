@@ -221,7 +221,7 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     } else if (sd > margin + plan.shell && f.Local(next).y() > f.shell_bottom_y) {
       // Styled hair over the upper head stays in a shell: it lies on the layers below.
       const Vec3 normal = bust.Normal(next);
-      if (normal.dot(f.axes.col(1)) > -0.15) next -= (sd - margin - plan.shell) * normal;
+      if (normal.dot(f.axes.col(1)) > -0.5) next -= (sd - margin - plan.shell) * normal;
     }
     Vec3 l = f.Local(next);
     if (plan.fringe) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "hairgan/core/model_space.h"
@@ -38,6 +39,10 @@ struct HeadFrame {
   double chin_world_y = 0;    // chin height in model space
   double shell_bottom_y = 0;  // local y below which the shell constraint does not apply (ears)
   Vec3 whorl;                 // crown whorl, local
+  // Ear proxies (model space): spheres the growing hair flows around, so that strands pass
+  // smoothly over or behind the thin ears instead of snagging on them.
+  Vec3 ear_centre[2];
+  double ear_radius = 0.03;
   // Lowest scalp elevation per azimuth bin (the hairline), kAzimuthBins bins over [−π, π).
   static constexpr int kAzimuthBins = 36;
   double hairline[kAzimuthBins];
@@ -85,6 +90,16 @@ HeadFrame MakeHeadFrame(const Bust& bust, const std::vector<ScalpPoint>& roots) 
         const double r = f.hairline[(b + 1) % HeadFrame::kAzimuthBins];
         f.hairline[b] = std::min(l, r);
       }
+  // Ears: outermost surface point at the height of the upper jaw landmarks, just behind them.
+  for (int e = 0; e < 2; ++e) {
+    const double side = e == 0 ? -1 : 1;
+    const Vec3 jaw = local[e == 0 ? 0 : 16];
+    const Vec3 start = f.World(Vec3(side * 0.35, jaw.y(), jaw.z() - 0.02));
+    const Vec3 dir = f.axes * Vec3(-side, 0, 0);
+    const std::optional<double> t = bust.RayCast(start, dir, 0.35);
+    const double outer = t ? 0.35 - *t : std::abs(jaw.x());
+    f.ear_centre[e] = f.World(Vec3(side * (outer - f.ear_radius + 0.004), jaw.y(), jaw.z() - 0.02));
+  }
   // Whorl: the root nearest the top-back direction.
   const Vec3 want = Vec3(0, 0.8, -0.6).normalized();
   double best = -2;
@@ -95,6 +110,24 @@ HeadFrame MakeHeadFrame(const Bust& bust, const std::vector<ScalpPoint>& roots) 
     if (c > best) best = c, f.whorl = l;
   }
   return f;
+}
+
+// Moves p out of the bust and the ear proxies to at least `margin`.
+Vec3 Collide(const Bust& bust, const HeadFrame& f, Vec3 p, double margin, bool* contact) {
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const Vec3& c : f.ear_centre) {
+      const Vec3 d = p - c;
+      const double r = f.ear_radius + margin;
+      if (d.squaredNorm() < r * r) {
+        p = c + SafeNormalized(d, Vec3(0, 1, 0)) * r;
+        *contact = true;
+      }
+    }
+    if (bust.SignedDistance(p) >= margin) break;
+    p = bust.PushOutside(p, margin);
+    *contact = true;
+  }
+  return p;
 }
 
 // Per-strand plan decided at the root.
@@ -215,9 +248,9 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     const double margin = 0.002 + (plan.margin - 0.002) * SmoothStep(0, 0.03, s + h);
     bool contact = false;
     const double sd = bust.SignedDistance(next);
-    if (sd < margin) {
-      next = bust.PushOutside(next, margin);
-      contact = true;
+    next = Collide(bust, f, next, margin, &contact);
+    if (contact) {
+      // pushed out
     } else if (sd > margin + plan.shell && f.Local(next).y() > f.shell_bottom_y) {
       // Styled hair over the upper head stays in a shell: it lies on the layers below.
       const Vec3 normal = bust.Normal(next);
@@ -242,7 +275,8 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
       dir = SafeNormalized(dir + 0.6 * plan.shoulder_side * ez, dir);
     }
     next = pos + h * dir;
-    if (bust.SignedDistance(next) < margin) next = bust.PushOutside(next, margin);
+    bool again = false;
+    next = Collide(bust, f, next, margin, &again);
     if (next.y() < ModelBox::Origin().y() + 0.005) break;
     s += (next - pos).norm();
     pos = next;
@@ -338,7 +372,9 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
         const double w = p.clump_strength * SmoothStep(p.clump_start, 1.0, t);
         if (w <= 0) continue;
         const Vec3 target = AtArcLength(centre[g], spacing[g], j * spacing[i]);
-        line[j] += w * (target - line[j]);
+        // Only a guide running close by attracts (strands do not jump to a far-away guide).
+        const double gap = (target - line[j]).norm();
+        line[j] += w * std::max(0.0, 1 - gap / 0.03) * (target - line[j]);
       }
     }
     std::vector<Vec3> out = line;

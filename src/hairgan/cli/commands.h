@@ -20,5 +20,6 @@ void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddBustCommand(CLI::App& app);
 void AddVoxelizeCommand(CLI::App& app);
+void AddHairstylesCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

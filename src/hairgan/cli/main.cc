@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_VOXELIZE
   hairgan::cli::AddVoxelizeCommand(app);
 #endif
+#if HAIRGAN_COMMAND_HAIRSTYLES
+  hairgan::cli::AddHairstylesCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

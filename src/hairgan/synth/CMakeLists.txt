@@ -1,0 +1,23 @@
+# synth: rough shape, orientation field, strand growth, synthesis (DESIGN.md §1, paper §6.2).
+if(NOT TARGET hairgan_bust AND NOT HAIRGAN_SYNTH_DEV_BUST)
+  message(STATUS "synth: skipped until the bust layer (hairgan_bust) is present")
+  return()
+endif()
+add_library(hairgan_synth
+  rough_shape.cc
+  orientation_field.cc
+  growth.cc
+  synthesize.cc
+)
+target_include_directories(hairgan_synth PUBLIC ${HAIRGAN_SRC})
+if(TARGET hairgan_bust)
+  target_link_libraries(hairgan_synth PUBLIC hairgan_core hairgan_bust)
+else()
+  # Local development before the bust layer lands: -DHAIRGAN_SYNTH_DEV_BUST=<stand-in .cc>.
+  target_sources(hairgan_synth PRIVATE ${HAIRGAN_SYNTH_DEV_BUST})
+  target_link_libraries(hairgan_synth PUBLIC hairgan_core)
+endif()
+
+hairgan_add_test(hairgan_synth_test
+  SOURCES rough_shape_test.cc growth_test.cc
+  LIBS hairgan_synth)

@@ -1,0 +1,133 @@
+#include "hairgan/synth/synthesize.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/core/threads.h"
+
+namespace hairgan {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// Blends the image orientation map into the field voxels just behind the front surface.
+void WarpFieldWithImageMap(const ImageWarpOptions& options, const Maps& maps,
+                           const RoughShape& shape, OrientationField* field) {
+  const VoxelGrid& grid = shape.grid();
+  const int layers = std::max(1, static_cast<int>(std::lround(options.depth / grid.step())));
+  const int px_per_voxel = std::max(1, maps.width / grid.width());
+  ParallelFor(0, int64_t{grid.height()} * grid.width(), [&](int64_t column) {
+    const int h = int(column / grid.width()), w = int(column % grid.width());
+    // Image direction of the voxel column: confidence-weighted mean of its pixels, sign-aligned.
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero(), ref = Eigen::Vector2d::Zero();
+    double conf_sum = 0;
+    int n = 0;
+    for (int v = h * px_per_voxel; v < std::min(maps.height, (h + 1) * px_per_voxel); ++v)
+      for (int u = w * px_per_voxel; u < std::min(maps.width, (w + 1) * px_per_voxel); ++u) {
+        const double c = maps.at(2, v, u);
+        if (c < options.min_confidence) continue;
+        Eigen::Vector2d d(2.0 * maps.at(0, v, u) - 1, 2.0 * maps.at(1, v, u) - 1);
+        if (d.norm() < 0.5) continue;
+        d.normalize();
+        if (ref.squaredNorm() == 0) ref = d;
+        sum += (d.dot(ref) < 0 ? -c : c) * d;
+        conf_sum += c;
+        ++n;
+      }
+    if (n == 0 || sum.norm() < 1e-9) return;
+    const Eigen::Vector2d dir = sum.normalized();
+    const double confidence = std::min(1.0, conf_sum / n);
+    const double a = options.strength * confidence;
+    int front = -1;
+    for (int d = 0; d < grid.depth(); ++d)
+      if (shape.Occupied(d, h, w)) {
+        front = d;
+        break;
+      }
+    if (front < 0) return;
+    for (int d = front; d < std::min(grid.depth(), front + layers); ++d) {
+      const Eigen::Vector3f v = field->At(d, h, w);
+      if (v.squaredNorm() == 0) continue;
+      const double m = std::hypot(v.x(), v.y());
+      Eigen::Vector2d img = dir;
+      if (img.dot(Eigen::Vector2d(v.x(), v.y())) < 0) img = -img;  // unsigned, like the tracer
+      const Eigen::Vector3d target(m * img.x(), m * img.y(), v.z());
+      const Eigen::Vector3d blended = (1 - a) * v.cast<double>() + a * target;
+      if (blended.norm() > 1e-6) field->Set(d, h, w, blended.normalized().cast<float>());
+    }
+  });
+}
+
+}  // namespace
+
+void ImageWarpOptions::Check() const {
+  CheckArgument(depth >= 0, "image warp: depth must be >= 0 m");
+  CheckArgument(strength >= 0 && strength <= 1, "image warp: strength must be in [0, 1]");
+  CheckArgument(min_confidence >= 0 && min_confidence <= 1,
+                "image warp: min_confidence must be in [0, 1]");
+}
+
+void SynthesisOptions::Check() const {
+  rough_shape.Check();
+  field.Check();
+  image_warp.Check();
+  growth.Check();
+}
+
+void CheckOrientationVolume(const Volume& volume, const std::string& name) {
+  auto shape = [&]() {
+    return "[" + std::to_string(volume.channels) + ", " + std::to_string(volume.depth) + ", " +
+           std::to_string(volume.height) + ", " + std::to_string(volume.width) + "]";
+  };
+  CheckArgument(volume.channels == 3,
+                name + ": an orientation volume must have shape [3, D, H, W], got " + shape());
+  CheckArgument(
+      volume.height > 0 && volume.height == volume.width && volume.depth * 4 == volume.height * 3,
+      name + ": volume shape " + shape() +
+          " is not a voxel grid of the model box (need H = W and D = 3/4 H, e.g. [3, 96, 128, "
+          "128])");
+  CheckArgument(volume.data.size() == static_cast<size_t>(3 * volume.VoxelCount()),
+                name + ": volume data size does not match its shape " + shape());
+  int64_t occupied = 0;
+  for (size_t i = 0; i < volume.data.size(); ++i)
+    CheckArgument(std::isfinite(volume.data[i]),
+                  name + ": non-finite value at element " + std::to_string(i) + " of the volume");
+  for (int d = 0; d < volume.depth; ++d)
+    for (int h = 0; h < volume.height; ++h)
+      for (int w = 0; w < volume.width; ++w) occupied += volume.Occupied(d, h, w);
+  CheckArgument(
+      occupied > 0,
+      name +
+          ": the volume has no occupied voxel (no vector longer than 0.5): no hair to synthesise");
+}
+
+SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& volume,
+                               const Bust& bust, const Maps* maps, const std::string& volume_name) {
+  options.Check();
+  CheckOrientationVolume(volume, volume_name);
+  if (maps) {
+    CheckArgument(maps->channels >= 3 && maps->width == maps->height && maps->width >= volume.width,
+                  "maps: need [>= 3, S, S] with S >= the volume width");
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  RoughShape shape = BuildRoughShape(options.rough_shape, volume);
+  const double t_shape = Seconds(t0);
+  t0 = std::chrono::steady_clock::now();
+  OrientationField field = BuildOrientationField(options.field, volume, shape);
+  if (maps && options.image_warp.enabled)
+    WarpFieldWithImageMap(options.image_warp, *maps, shape, &field);
+  const double t_field = Seconds(t0);
+  t0 = std::chrono::steady_clock::now();
+  GrowthStats stats;
+  HairModel hair = GrowStrands(options.growth, field, shape, bust, &stats);
+  SynthesisResult result{std::move(hair), shape, stats};
+  result.seconds_shape = t_shape;
+  result.seconds_field = t_field;
+  result.seconds_growth = Seconds(t0);
+  return result;
+}
+
+}  // namespace hairgan

@@ -19,5 +19,5 @@ else()
 endif()
 
 hairgan_add_test(hairgan_synth_test
-  SOURCES rough_shape_test.cc growth_test.cc
+  SOURCES rough_shape_test.cc growth_test.cc synthesize_test.cc
   LIBS hairgan_synth)

@@ -162,6 +162,8 @@ void RoughShapeOptions::Check() const {
   CheckArgument(
       smoothing_voxels >= 0 && smoothing_voxels <= 4,
       "rough shape: smoothing_voxels must be in [0, 4], got " + std::to_string(smoothing_voxels));
+  CheckArgument(thin_keep_voxels >= 0 && thin_keep_voxels <= 1,
+                "rough shape: thin_keep_voxels must be in [0, 1]");
   CheckArgument(min_island_volume >= 0, "rough shape: min_island_volume must be >= 0");
   CheckArgument(min_island_fraction >= 0 && min_island_fraction <= 1,
                 "rough shape: min_island_fraction must be in [0, 1]");
@@ -222,7 +224,15 @@ RoughShape BuildRoughShape(const RoughShapeOptions& options, const Volume& volum
     const float dv = occ[i] ? -(std::sqrt(to_empty[i]) - 0.5f) : std::sqrt(to_occupied[i]) - 0.5f;
     data->sdf[i] = dv * step;
   }
-  GaussianBlur(lat, options.smoothing_voxels, &data->sdf);
+  if (options.smoothing_voxels > 0) {
+    // Smoothing raises the distance inside sheets one or two voxels thick above zero; keeping
+    // min(smoothed, raw + keep) holds every occupied voxel centre at most `keep` above −½ voxel,
+    // so thin locks survive while broad surfaces are still rounded.
+    std::vector<float> raw = data->sdf;
+    GaussianBlur(lat, options.smoothing_voxels, &data->sdf);
+    const float keep = static_cast<float>(options.thin_keep_voxels) * step;
+    for (int64_t i = 0; i < lat.size(); ++i) data->sdf[i] = std::min(data->sdf[i], raw[i] + keep);
+  }
   return RoughShape(std::move(data));
 }
 

@@ -6,7 +6,8 @@
 // closed (6-connected empty components enclosed by hair, below a volume) → exact Euclidean signed
 // distance of the cleaned voxel set (voxel centres, ±half a voxel) → Gaussian smoothing of that
 // distance (a stand-in for the paper's Poisson smoothing: it rounds the stair steps of the voxels;
-// a sphere of radius R shrinks by about σ²/R) → a smooth signed distance, sampled trilinearly.
+// a sphere of radius R shrinks by about σ²/R), capped so that thin sheets of hair are not eroded
+// → a smooth signed distance, sampled trilinearly.
 // The zero level set is the rough surface; MeshRoughShape extracts it with marching tetrahedra
 // (closed, consistently oriented, every edge shared by exactly two triangles).
 //
@@ -33,6 +34,10 @@ struct RoughShapeOptions {
   // σ of the Gaussian applied to the voxel signed distance, in voxels of the volume grid, [0, 4];
   // 0 keeps the stair steps. 1 voxel rounds them without eating thin locks.
   double smoothing_voxels = 1.0;
+  // Thin-lock guard, in voxels, [0, 1]: the smoothed distance is capped at the unsmoothed one plus
+  // this, so a sheet one voxel thick (whose smoothed distance would be positive everywhere) stays
+  // inside the shape. 1 disables the guard.
+  double thin_keep_voxels = 0.3;
   // Occupied 26-connected components smaller than this volume (m³, ≥ 0) are removed ...
   double min_island_volume = 2e-6;
   // ... and so are components smaller than this fraction of the largest one, [0, 1].

@@ -8,6 +8,7 @@ add_library(hairgan_synth
   orientation_field.cc
   growth.cc
   synthesize.cc
+  deform.cc
 )
 target_include_directories(hairgan_synth PUBLIC ${HAIRGAN_SRC})
 if(TARGET hairgan_bust)
@@ -19,5 +20,5 @@ else()
 endif()
 
 hairgan_add_test(hairgan_synth_test
-  SOURCES rough_shape_test.cc growth_test.cc synthesize_test.cc
+  SOURCES rough_shape_test.cc growth_test.cc synthesize_test.cc deform_test.cc
   LIBS hairgan_synth)

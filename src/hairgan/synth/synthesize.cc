@@ -75,6 +75,7 @@ void SynthesisOptions::Check() const {
   field.Check();
   image_warp.Check();
   growth.Check();
+  deform.Check();
 }
 
 void CheckOrientationVolume(const Volume& volume, const std::string& name) {
@@ -123,7 +124,10 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   t0 = std::chrono::steady_clock::now();
   GrowthStats stats;
   HairModel hair = GrowStrands(options.growth, field, shape, bust, &stats);
-  SynthesisResult result{std::move(hair), shape, stats};
+  DeformStats deform_stats;
+  if (maps && options.deform.enabled)
+    deform_stats = DeformStrandsToImage(options.deform, *maps, shape, &bust, &hair);
+  SynthesisResult result{std::move(hair), shape, stats, deform_stats};
   result.seconds_shape = t_shape;
   result.seconds_field = t_field;
   result.seconds_growth = Seconds(t0);

@@ -12,6 +12,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/types.h"
+#include "hairgan/synth/deform.h"
 #include "hairgan/synth/growth.h"
 #include "hairgan/synth/orientation_field.h"
 #include "hairgan/synth/rough_shape.h"
@@ -36,6 +37,7 @@ struct SynthesisOptions {
   FieldOptions field;
   ImageWarpOptions image_warp;
   GrowthOptions growth;
+  DeformOptions deform;  // with maps: strands bent to follow the image orientation (deform.h)
   void Check() const;
 };
 
@@ -43,6 +45,7 @@ struct SynthesisResult {
   HairModel hair;
   RoughShape shape;
   GrowthStats stats;
+  DeformStats deform_stats;                                         // zero without maps
   double seconds_shape = 0, seconds_field = 0, seconds_growth = 0;  // wall-clock timings
 };
 

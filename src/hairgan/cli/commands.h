@@ -10,5 +10,6 @@
 namespace hairgan::cli {
 
 void AddVersionCommand(CLI::App& app);
+void AddSynthesizeCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "Worker threads (0 = all cores)")->default_val(0);
   app.parse_complete_callback([&]() { hairgan::SetThreadCount(threads); });
   hairgan::cli::AddVersionCommand(app);
+#ifdef HAIRGAN_HAVE_SYNTH
+  hairgan::cli::AddSynthesizeCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

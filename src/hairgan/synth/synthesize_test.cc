@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "hairgan/core/errors.h"
+#include "hairgan/core/threads.h"
 #include "hairgan/synth/synth_test_util.h"
 
 namespace hairgan {
@@ -74,6 +75,24 @@ TEST(Synthesize, RoundTripOnASyntheticHairstyle) {
   // a strand ran.
   EXPECT_LT(to_original, preset.voxel_size);
   EXPECT_LT(to_result, preset.voxel_size);
+}
+
+TEST(Synthesize, SameStrandsAtAnyThreadCount) {
+  const Bust bust = Bust::Procedural();
+  const Volume volume =
+      VoxelizeForTest(SyntheticHairstyle(bust, 800, 0.1, 0.2, 0.008, 5), GetPreset("cpu"));
+  SynthesisOptions options;
+  options.growth.strand_count = 800;
+  const int threads = ThreadCount();
+  SetThreadCount(1);
+  const HairModel one = SynthesizeHair(options, volume, bust).hair;
+  SetThreadCount(3);
+  const HairModel three = SynthesizeHair(options, volume, bust).hair;
+  SetThreadCount(threads);
+  ASSERT_EQ(one.strands.size(), three.strands.size());
+  for (size_t i = 0; i < one.strands.size(); ++i) ASSERT_EQ(one.strands[i], three.strands[i]) << i;
+  options.growth.seed = 2;
+  EXPECT_NE(SynthesizeHair(options, volume, bust).hair.strands[0], one.strands[0]);
 }
 
 }  // namespace

@@ -121,6 +121,8 @@ void GrowthOptions::Check() const {
                 field("max_bend_degrees", max_bend_degrees) + " must be in (0, 180]");
   CheckArgument(root_blend_length >= 0,
                 field("root_blend_length", root_blend_length) + " must be >= 0 m");
+  CheckArgument(root_entry_length >= 0,
+                field("root_entry_length", root_entry_length) + " must be >= 0 m");
   CheckArgument(bust_margin >= 0, field("bust_margin", bust_margin) + " must be >= 0 m");
   CheckArgument(fill_fraction >= 0 && fill_fraction <= 10,
                 field("fill_fraction", fill_fraction) + " must be in [0, 10]");
@@ -137,9 +139,13 @@ void GrowthOptions::Check() const {
 
 Strand TraceStrand(const GrowthOptions& options, const OrientationField& field,
                    const RoughShape& shape, const Bust* bust, const Eigen::Vector3d& start,
-                   const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal) {
+                   const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal,
+                   StopReason* reason) {
+  StopReason why = StopReason::kMaxLength;
   const double h = StepOf(options, shape);
   const double min_cos_bend = std::cos(options.max_bend_degrees * kPi / 180);
+  const double entry_length =
+      options.root_entry_length > 0 ? options.root_entry_length : 2.5 * shape.grid().step();
   Strand strand{start.cast<float>()};
   Eigen::Vector3d p = start, dir = direction.normalized();
   double length = 0;
@@ -172,20 +178,33 @@ Strand TraceStrand(const GrowthOptions& options, const OrientationField& field,
       const Eigen::Vector3d k4 = direction_at(p + hs * k3, k3, length + hs);
       d = (k1 + 2 * k2 + 2 * k3 + k4).normalized();
     }
-    if (no_data) break;
+    if (no_data) {
+      why = StopReason::kNoField;
+      break;
+    }
     Eigen::Vector3d q = p + hs * d;
     if (bust && bust->SignedDistance(q) < options.bust_margin)
       q = bust->PushOutside(q, options.bust_margin);
     const Eigen::Vector3d seg = q - p;
     const double seg_len = seg.norm();
-    if (seg_len < 0.25 * hs) break;  // pinned against the bust
+    if (seg_len < 0.25 * hs) {
+      why = StopReason::kPinnedByBust;
+      break;
+    }
     const Eigen::Vector3d seg_dir = seg / seg_len;
-    if (i > 0 && seg_dir.dot(dir) < min_cos_bend) break;
-    if (!ModelBox::Contains(q)) break;
+    if (i > 0 && length > options.root_blend_length && seg_dir.dot(dir) < min_cos_bend) {
+      why = StopReason::kSharpBend;
+      break;
+    }
+    if (!ModelBox::Contains(q)) {
+      why = StopReason::kLeftBox;
+      break;
+    }
     const double sd = shape.SignedDistance(q);
     if (sd < options.exit_tolerance) {
       entered = true;
-    } else if (entered || length > options.root_blend_length) {
+    } else if (entered || length > entry_length) {
+      why = entered ? StopReason::kLeftShape : StopReason::kNeverEntered;
       break;
     }
     strand.push_back(q.cast<float>());
@@ -193,6 +212,7 @@ Strand TraceStrand(const GrowthOptions& options, const OrientationField& field,
     p = q;
     dir = seg_dir;
   }
+  if (reason) *reason = why;
   return strand;
 }
 
@@ -252,10 +272,16 @@ HairModel GrowStrands(const GrowthOptions& options, const OrientationField& fiel
 
   // 2. Scalp strands.
   std::vector<Strand> scalp(roots.size());
+  std::vector<StopReason> reasons(roots.size());
   ParallelFor(0, static_cast<int64_t>(roots.size()), [&](int64_t i) {
     const ScalpPoint& r = roots[i];
-    scalp[i] = TraceStrand(options, field, shape, &bust, r.position, r.normal, &r.normal);
+    scalp[i] =
+        TraceStrand(options, field, shape, &bust, r.position, r.normal, &r.normal, &reasons[i]);
   });
+  for (size_t i = 0; i < scalp.size(); ++i) {
+    ++st.stop_reasons[static_cast<int>(reasons[i])];
+    st.dropped_short += scalp[i].size() < 2 || StrandLength(scalp[i]) < options.min_length;
+  }
   scalp.erase(std::remove_if(scalp.begin(), scalp.end(),
                              [&](const Strand& s) {
                                return s.size() < 2 || StrandLength(s) < options.min_length;

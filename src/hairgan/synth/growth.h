@@ -8,8 +8,8 @@
 //      `root_blend_length` the direction blends smoothly from the scalp normal to the field. A
 //      point that comes closer than `bust_margin` to the bust is pushed out to that margin. A
 //      strand stops when it leaves the rough shape (after having entered it), reaches `max_length`,
-//      bends more than `max_bend_degrees` in one step, runs out of field data or leaves the model
-//      box.
+//      bends more than `max_bend_degrees` in one step (after the root blend), runs out of field
+//      data or leaves the model box.
 //   3. Filling: occupied voxels that no strand passes near are seeds of extra strands, traced both
 //      ways. Each is connected to the scalp through the nearest compatible scalp strand (same
 //      direction within `connect_degrees`, within `connect_radius`): the new strand is that
@@ -40,6 +40,9 @@ struct GrowthOptions {
   double min_length = 0.01;      // m, shorter strands are dropped, [0, max_length)
   double max_bend_degrees = 45;  // largest turn between consecutive segments, (0, 180]
   double root_blend_length = 0.015;  // m, normal → field blend distance at the root, ≥ 0
+  // A strand that has not entered the rough shape within this arc length (m, ≥ 0) stops; 0 =
+  // 2.5 voxels. (Voxels inside the bust are empty, so the shape may begin a voxel above the scalp.)
+  double root_entry_length = 0;
   double exit_tolerance = 0.0;  // m, a point with rough-shape signed distance above this is outside
   double bust_margin = 0.001;  // m, every point but the root keeps at least this from the bust, ≥ 0
   // Extra strands filling uncovered parts of the rough shape, at most this fraction of
@@ -56,17 +59,31 @@ struct GrowthOptions {
   void Check() const;              // throws InvalidArgument naming the field
 };
 
+// Why a traced strand ended.
+enum class StopReason {
+  kMaxLength = 0,
+  kLeftShape,
+  kNeverEntered,
+  kSharpBend,
+  kNoField,
+  kPinnedByBust,
+  kLeftBox
+};
+constexpr int kStopReasonCount = 7;
+
 // What GrowStrands did (counts of strands unless noted).
 struct GrowthStats {
-  int64_t roots_sampled = 0;          // scalp samples drawn
-  int64_t roots_covered = 0;          // of which the rough shape covers
-  int64_t scalp_strands = 0;          // grown from those roots and kept (≥ min_length)
-  int64_t fill_seeds = 0;             // extra strands traced
-  int64_t fill_connected = 0;         // extra strands joined to a scalp strand
-  int64_t fill_free = 0;              // extra strands kept free
-  int64_t occupied_voxels = 0;        // cleaned occupancy of the rough shape
-  int64_t uncovered_before_fill = 0;  // occupied voxels no strand covered before filling
-  int64_t uncovered_after_fill = 0;   // ... and after
+  int64_t roots_sampled = 0;                    // scalp samples drawn
+  int64_t roots_covered = 0;                    // of which the rough shape covers
+  int64_t scalp_strands = 0;                    // grown from those roots and kept (≥ min_length)
+  int64_t fill_seeds = 0;                       // extra strands traced
+  int64_t fill_connected = 0;                   // extra strands joined to a scalp strand
+  int64_t fill_free = 0;                        // extra strands kept free
+  int64_t occupied_voxels = 0;                  // cleaned occupancy of the rough shape
+  int64_t uncovered_before_fill = 0;            // occupied voxels no strand covered before filling
+  int64_t uncovered_after_fill = 0;             // ... and after
+  int64_t dropped_short = 0;                    // scalp strands dropped as shorter than min_length
+  int64_t stop_reasons[kStopReasonCount] = {};  // why the scalp strands ended (index: StopReason)
 };
 
 // Traces one strand from `start` (kept as the first point) with initial direction `direction`.
@@ -74,7 +91,8 @@ struct GrowthStats {
 // the field over root_blend_length. Returns at least the start point.
 Strand TraceStrand(const GrowthOptions& options, const OrientationField& field,
                    const RoughShape& shape, const Bust* bust, const Eigen::Vector3d& start,
-                   const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal = nullptr);
+                   const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal = nullptr,
+                   StopReason* reason = nullptr);
 
 // Grows a hair model (steps 1–4 of the header comment). `stats` may be null.
 HairModel GrowStrands(const GrowthOptions& options, const OrientationField& field,

@@ -30,21 +30,19 @@ Eigen::Vector3d Sample(const OrientationField::Data& data, const Eigen::Vector3d
   int64_t idx[8];
   double w[8];
   data.lattice.Corners(l, idx, w);
-  Eigen::Vector3d ref;
-  if (reference) {
-    ref = *reference;
-  } else {
-    int best = -1;
-    for (int c = 0; c < 8; ++c)
-      if (data.field[idx[c]].squaredNorm() > 0 && (best < 0 || w[c] > w[best])) best = c;
-    if (best < 0) return Eigen::Vector3d::Zero();
-    ref = data.field[idx[best]].cast<double>();
-  }
+  // Corners are sign-aligned to the heaviest known corner (so they never cancel among
+  // themselves), then the sum is flipped to agree with the reference, if any.
+  int best = -1;
+  for (int c = 0; c < 8; ++c)
+    if (data.field[idx[c]].squaredNorm() > 0 && (best < 0 || w[c] > w[best])) best = c;
+  if (best < 0) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d ref = data.field[idx[best]].cast<double>();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int c = 0; c < 8; ++c) {
     const Eigen::Vector3d v = data.field[idx[c]].cast<double>();
     sum += (v.dot(ref) < 0 ? -w[c] : w[c]) * v;
   }
+  if (reference && sum.dot(*reference) < 0) sum = -sum;
   const double n = sum.norm();
   // Less than ~30 % of the weight on known vectors (or cancelling ones): no data here.
   return n > 0.3 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Zero();

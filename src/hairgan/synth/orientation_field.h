@@ -44,8 +44,8 @@ class OrientationField {
   // or zero where there is no data (farther than extension_band outside the shape, or outside the
   // grid).
   Eigen::Vector3d SampleField(const Eigen::Vector3d& p) const;
-  // Same with the corners (and so the result) sign-aligned to `reference` (any non-zero vector):
-  // the unsigned field oriented along a strand's current direction. result·reference ≥ 0.
+  // Same, with the result's sign chosen to agree with `reference` (any non-zero vector): the
+  // unsigned field oriented along a strand's current direction. result·reference ≥ 0.
   Eigen::Vector3d SampleField(const Eigen::Vector3d& p, const Eigen::Vector3d& reference) const;
 
   // The field at voxel (d, h, w) of the volume grid (unit or zero), model-space components.

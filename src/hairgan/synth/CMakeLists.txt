@@ -1,5 +1,5 @@
 # synth: rough shape, orientation field, strand growth, synthesis (DESIGN.md §1, paper §6.2).
-if(NOT TARGET hairgan_bust AND NOT HAIRGAN_SYNTH_DEV_BUST)
+if(NOT TARGET hairgan_bust)
   message(STATUS "synth: skipped until the bust layer (hairgan_bust) is present")
   return()
 endif()
@@ -11,13 +11,7 @@ add_library(hairgan_synth
   deform.cc
 )
 target_include_directories(hairgan_synth PUBLIC ${HAIRGAN_SRC})
-if(TARGET hairgan_bust)
-  target_link_libraries(hairgan_synth PUBLIC hairgan_core hairgan_bust)
-else()
-  # Local development before the bust layer lands: -DHAIRGAN_SYNTH_DEV_BUST=<stand-in .cc>.
-  target_sources(hairgan_synth PRIVATE ${HAIRGAN_SYNTH_DEV_BUST})
-  target_link_libraries(hairgan_synth PUBLIC hairgan_core)
-endif()
+target_link_libraries(hairgan_synth PUBLIC hairgan_core hairgan_bust)
 
 set(HAIRGAN_SYNTH_TEST_SOURCES rough_shape_test.cc growth_test.cc synthesize_test.cc deform_test.cc)
 set(HAIRGAN_SYNTH_TEST_LIBS hairgan_synth)

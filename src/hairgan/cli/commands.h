@@ -21,5 +21,6 @@ void AddEvaluateCommand(CLI::App& app);
 void AddBustCommand(CLI::App& app);
 void AddVoxelizeCommand(CLI::App& app);
 void AddHairstylesCommand(CLI::App& app);
+void AddSynthesizeCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_HAIRSTYLES
   hairgan::cli::AddHairstylesCommand(app);
 #endif
+#if HAIRGAN_COMMAND_SYNTHESIZE
+  hairgan::cli::AddSynthesizeCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -183,8 +183,11 @@ HairFileContents ParseHeaderless(const std::vector<uint8_t>& bytes, const std::s
   return c;
 }
 
-void Check(bool condition, const std::string& message) {
-  if (!condition) throw InvalidArgument("SerializeHairFile: " + message);
+// Throws InvalidArgument with the message that `make_message()` builds, only when `condition` fails
+// (the per-strand checks would otherwise build 10,000s of strings).
+template <typename MakeMessage>
+void Check(bool condition, MakeMessage make_message) {
+  if (!condition) throw InvalidArgument("SerializeHairFile: " + std::string(make_message()));
 }
 
 }  // namespace
@@ -209,50 +212,55 @@ HairFileContents ParseHairFile(const std::vector<uint8_t>& bytes, const std::str
 }
 
 std::vector<uint8_t> SerializeHairFile(const HairFileContents& c) {
-  Check(c.points.size() % 3 == 0,
-        "points array size " + std::to_string(c.points.size()) + " is not a multiple of 3");
+  Check(c.points.size() % 3 == 0, [&] {
+    return "points array size " + std::to_string(c.points.size()) + " is not a multiple of 3";
+  });
   const uint64_t p = c.points.size() / 3;
   const uint64_t n = c.point_counts.size();
   Check(n <= std::numeric_limits<uint32_t>::max() && p <= std::numeric_limits<uint32_t>::max(),
-        "more than 2^32 − 1 strands or points");
+        [&] { return "more than 2^32 − 1 strands or points"; });
   uint64_t sum = 0;
   for (uint32_t k : c.point_counts) sum += k;
-  Check(sum == p, "point counts sum to " + std::to_string(sum) + " but there are " +
-                      std::to_string(p) + " points");
+  Check(sum == p, [&] {
+    return "point counts sum to " + std::to_string(sum) + " but there are " + std::to_string(p) +
+           " points";
+  });
   std::vector<uint8_t> out;
   if (c.variant == HairFileVariant::kLabHeaderless) {
     Check(c.thickness.empty() && c.transparency.empty() && c.colors.empty(),
-          "the header-less lab layout holds points only");
+          [&] { return "the header-less lab layout holds points only"; });
     out.reserve(8 + 2 * n + 12 * p);
     io_internal::Append(&out, static_cast<uint32_t>(n));
     io_internal::Append(&out, static_cast<uint32_t>(p));
     for (size_t s = 0; s < n; ++s) {
       Check(c.point_counts[s] <= kMaxStoredSegments,
-            "strand " + std::to_string(s) + " has more than 65535 points");
+            [&] { return "strand " + std::to_string(s) + " has more than 65535 points"; });
       io_internal::Append(&out, static_cast<uint16_t>(c.point_counts[s]));
     }
     io_internal::AppendArray(&out, c.points.data(), c.points.size());
     return out;
   }
-  Check(c.flags & kHairHasPoints, "flags lack the points bit");
+  Check(c.flags & kHairHasPoints, [&] { return "flags lack the points bit"; });
   const bool segments = c.flags & kHairHasSegments;
   for (size_t s = 0; s < n; ++s) {
-    Check(c.point_counts[s] >= 1, "strand " + std::to_string(s) + " has no points");
+    Check(c.point_counts[s] >= 1, [&] { return "strand " + std::to_string(s) + " has no points"; });
     if (segments) {
       Check(c.point_counts[s] - 1 <= kMaxStoredSegments,
-            "strand " + std::to_string(s) + " has more than 65536 points");
+            [&] { return "strand " + std::to_string(s) + " has more than 65536 points"; });
     } else {
-      Check(c.point_counts[s] == uint64_t{c.default_segment_count} + 1,
-            "strand " + std::to_string(s) + " has " + std::to_string(c.point_counts[s]) +
-                " points but there is no segments array and the default is " +
-                std::to_string(c.default_segment_count) + " segments");
+      Check(c.point_counts[s] == uint64_t{c.default_segment_count} + 1, [&] {
+        return "strand " + std::to_string(s) + " has " + std::to_string(c.point_counts[s]) +
+               " points but there is no segments array and the default is " +
+               std::to_string(c.default_segment_count) + " segments";
+      });
     }
   }
   const auto check_array = [&](uint32_t bit, const std::vector<float>& a, uint64_t per_point,
                                const char* name) {
-    Check((c.flags & bit) ? a.size() == p * per_point : a.empty(),
-          std::string(name) + " array size " + std::to_string(a.size()) + " disagrees with flags " +
-              Hex(c.flags) + " and " + std::to_string(p) + " points");
+    Check((c.flags & bit) ? a.size() == p * per_point : a.empty(), [&] {
+      return std::string(name) + " array size " + std::to_string(a.size()) +
+             " disagrees with flags " + Hex(c.flags) + " and " + std::to_string(p) + " points";
+    });
   };
   check_array(kHairHasThickness, c.thickness, 1, "thickness");
   check_array(kHairHasTransparency, c.transparency, 1, "transparency");

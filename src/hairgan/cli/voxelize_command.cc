@@ -14,7 +14,9 @@
 #include "hairgan/dataset/voxelize.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
+#if HAIRGAN_HAS_VDB
 #include "hairgan/io/volume_vdb.h"
+#endif
 
 namespace hairgan::cli {
 
@@ -38,6 +40,11 @@ void RunVoxelize(const VoxelizeArgs& args) {
   if (!args.output.empty() && FileExtension(args.output) != ".npy") {
     throw InvalidArgument("voxelize: -o " + args.output + ": the output must end in .npy");
   }
+#if !HAIRGAN_HAS_VDB
+  if (!args.vdb.empty()) {
+    throw InvalidArgument("voxelize: --vdb: this build has no OpenVDB (HAIRGAN_WITH_VISION=OFF)");
+  }
+#endif
   if (!args.vdb.empty() && FileExtension(args.vdb) != ".vdb") {
     throw InvalidArgument("voxelize: --vdb " + args.vdb + ": the file must end in .vdb");
   }
@@ -64,7 +71,9 @@ void RunVoxelize(const VoxelizeArgs& args) {
                static_cast<long long>(stats.splatted), static_cast<long long>(stats.closed),
                static_cast<long long>(stats.cavities), static_cast<long long>(stats.excluded));
   if (!args.output.empty()) WriteVolumeNpy(args.output, volume, args.int8);
+#if HAIRGAN_HAS_VDB
   if (!args.vdb.empty()) WriteVolumeVdb(args.vdb, volume);
+#endif
   if (!args.preview.empty()) {
     const int scale = std::max(1, 512 / grid.height());
     WritePng(args.preview + "_depth.png",

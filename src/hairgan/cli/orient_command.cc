@@ -51,8 +51,6 @@ void RunOrient(OrientArgs& args) {
                                                      : OrientOptions::Feedback::kConfidence;
   args.orient.Check();
   args.diffuse.Check();
-  Progress progress("orient", 4, args.quiet);
-
   // The picture, BGR → RGB floats in [0, 1].
   const cv::Mat bgr = ReadPicture(args.image, cv::IMREAD_COLOR, "image");
   cv::Mat rgb;
@@ -101,6 +99,7 @@ void RunOrient(OrientArgs& args) {
     }
   }
 
+  Progress progress("orient", 4, args.quiet);
   const OrientationField field = EstimateOrientation(args.orient, image, mask);
   progress.Advance();
   const DirectionField directed = ResolveAmbiguity(field, reference, 0.0f, -1.0f);

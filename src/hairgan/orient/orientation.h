@@ -29,9 +29,9 @@
 // and b = offset·t (along the strand, t = (cos θ_i, sin θ_i)); then
 //   k_i = exp(−½ (a²/σx² + b²/σy²)) · cos(2π a/λ + phase),
 // so the stripes of the kernel run along θ_i: it responds most to strands of orientation θ_i.
-// Low-rank bank (basis_tolerance > 0, the default): the N × kernel_size² matrix of taps is factored by
-// SVD and only the r leading singular vectors are filtered; F_i is a linear combination of those r
-// responses. For the default Gabor the dropped energy is 4·10⁻⁷ at r = 17 and the relative tap
+// Low-rank bank (basis_tolerance > 0, the default): the N × kernel_size² matrix of taps is factored
+// by SVD and only the r leading singular vectors are filtered; F_i is a linear combination of those
+// r responses. For the default Gabor the dropped energy is 4·10⁻⁷ at r = 17 and the relative tap
 // error about 6·10⁻⁴, independent of N (so N = 180 costs hardly more than N = 32).
 // Filtering is correlation (like cv::filter2D) with mirrored borders, computed by overlap-save FFT
 // convolution on tiles of T × T pixels (T chosen to minimise the padded area, at most 320, or

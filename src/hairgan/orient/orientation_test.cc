@@ -162,6 +162,46 @@ TEST(Orientation, SyntheticStrandsAreFollowedWithinFiveDegrees) {
   EXPECT_GE(good, 0.9 * confident);
 }
 
+// Tiling (tile boundaries every 48 px vs one tile) and the low-rank basis (vs the exact kernels)
+// must not change the result.
+TEST(Orientation, TilingAndLowRankBasisAgreeWithTheExactSingleTileBank) {
+  Rng rng(9);
+  const int size = 160;
+  const testing_images::StrandImage strands = testing_images::ConcentricStrands(size, rng);
+  OrientOptions exact;
+  exact.basis_tolerance = 0;
+  exact.tile_size = 180;  // one tile (160 + 16 ≤ 180)
+  OrientOptions tiled = exact;
+  tiled.tile_size = 64;    // 48 valid pixels per tile: 4 × 4 tiles
+  OrientOptions low_rank;  // defaults: automatic tiles, SVD basis
+  const OrientationField a = EstimateOrientation(exact, size, size, strands.grey);
+  for (const OrientOptions& options : {tiled, low_rank}) {
+    const OrientationField b = EstimateOrientation(options, size, size, strands.grey);
+    // Near-ties between two bins may flip under rounding; they must stay rare.
+    double worst_confidence = 0;
+    int confident = 0, differ = 0;
+    double mean_difference = 0;
+    for (size_t i = 0; i < a.angle.size(); ++i) {
+      worst_confidence = std::max(
+          worst_confidence, static_cast<double>(std::fabs(a.confidence[i] - b.confidence[i])));
+      if (!strands.mask[i] || a.confidence[i] < 0.3f) continue;
+      ++confident;
+      const double d = UndirectedAngleDifference(a.angle[i], b.angle[i]);
+      differ += d > 0.2 * kDeg;
+      mean_difference += d;
+    }
+    mean_difference /= confident;
+    std::printf(
+        "tile %d, basis tolerance %g: %d of %d confident pixels differ by > 0.2 deg, mean "
+        "difference %.4f deg, worst confidence difference %.5f\n",
+        options.tile_size, options.basis_tolerance, differ, confident, mean_difference / kDeg,
+        worst_confidence);
+    EXPECT_LE(differ, confident / 200);
+    EXPECT_LT(mean_difference, 0.05 * kDeg);
+    EXPECT_LT(worst_confidence, 0.01);
+  }
+}
+
 TEST(Orientation, MoreOrientationsWork) {
   OrientOptions options;
   options.orientations = 180;

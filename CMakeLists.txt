@@ -4,7 +4,7 @@ project(hairgan VERSION 0.1.0 LANGUAGES CXX)
 # Options (DESIGN.md §8). The training-only build (HAIRGAN_WITH_VISION=OFF) needs libtorch and
 # header-only libraries alone, so it builds on a GPU machine with a CUDA libtorch and nothing else.
 option(HAIRGAN_WITH_TORCH "Build the libtorch layers (net, train) and the commands that need them" ON)
-option(HAIRGAN_WITH_VISION "Build the layers that need OpenCV, dlib and OpenVDB (orient, photo, synth, pipeline)" ON)
+option(HAIRGAN_WITH_VISION "Build what needs OpenCV, dlib and OpenVDB (orient, training pairs, photo, pipeline, .vdb files)" ON)
 option(HAIRGAN_BUILD_TESTS "Build the unit tests" ON)
 option(HAIRGAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(HAIRGAN_SANITIZE "Build with AddressSanitizer and UBSan (for the fuzz tests)" OFF)
@@ -58,7 +58,7 @@ endfunction()
 # "vision" layers need OpenCV / dlib / OpenVDB; "torch" layers need libtorch. The rest need only
 # Eigen, libpng and header-only libraries, so the training-only build keeps them.
 set(HAIRGAN_LAYERS core io bust hairgen render orient dataset eval net train photo synth pipeline)
-set(HAIRGAN_VISION_LAYERS orient photo synth pipeline)
+set(HAIRGAN_VISION_LAYERS orient photo pipeline)
 set(HAIRGAN_TORCH_LAYERS net train)
 foreach(layer ${HAIRGAN_LAYERS})
   if(NOT EXISTS ${HAIRGAN_SRC}/hairgan/${layer}/CMakeLists.txt)

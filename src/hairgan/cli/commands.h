@@ -22,5 +22,7 @@ void AddBustCommand(CLI::App& app);
 void AddVoxelizeCommand(CLI::App& app);
 void AddHairstylesCommand(CLI::App& app);
 void AddSynthesizeCommand(CLI::App& app);
+void AddDatasetCommand(CLI::App& app);
+void AddPredictCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

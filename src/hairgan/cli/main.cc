@@ -47,6 +47,12 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_SYNTHESIZE
   hairgan::cli::AddSynthesizeCommand(app);
 #endif
+#if HAIRGAN_COMMAND_DATASET
+  hairgan::cli::AddDatasetCommand(app);
+#endif
+#if HAIRGAN_COMMAND_PREDICT
+  hairgan::cli::AddPredictCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

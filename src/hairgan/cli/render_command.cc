@@ -49,15 +49,11 @@ void RunRender(const RenderCommandArgs& args) {
 
   TriangleMesh mesh;
   const TriangleMesh* bust_mesh = nullptr;
-#if HAIRGAN_RENDER_WITH_BUST
   if (!args.no_bust) {
     const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
     mesh = bust.Mesh();
     bust_mesh = &mesh;
   }
-#else
-  CheckArgument(args.bust_obj.empty(), "--bust-obj: this build has no bust layer");
-#endif
 
   Progress progress("render", static_cast<int64_t>(views.size()));
   std::vector<Image> pictures;

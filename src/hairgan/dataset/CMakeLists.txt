@@ -29,7 +29,11 @@ set(HAIRGAN_DATASET_TESTS test_hair.cc voxel_mask_test.cc voxelize_test.cc voxel
 if(TARGET hairgan_orient)
   list(APPEND HAIRGAN_DATASET_TESTS pairs_test.cc)
 endif()
-hairgan_add_test(hairgan_dataset_test SOURCES ${HAIRGAN_DATASET_TESTS} LIBS hairgan_dataset)
+set(HAIRGAN_DATASET_TEST_LIBS hairgan_dataset)
+if(TARGET hairgan_orient)
+  list(APPEND HAIRGAN_DATASET_TEST_LIBS hairgan_hairgen)
+endif()
+hairgan_add_test(hairgan_dataset_test SOURCES ${HAIRGAN_DATASET_TESTS} LIBS ${HAIRGAN_DATASET_TEST_LIBS})
 
 if(HAIRGAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -1,25 +1,10 @@
 # render: strand rasteriser, views, contact sheets (DESIGN.md §2 camera).
-set(HAIRGAN_RENDER_SOURCES render.cc views.cc contact_sheet.cc)
-set(HAIRGAN_RENDER_LIBS hairgan_core)
-# The bust layer provides Bust::Mesh / Bust::Posed (render_bust.cc); without it (while the bust
-# layer lands) the layer renders bare meshes only.
-if(TARGET hairgan_bust)
-  list(APPEND HAIRGAN_RENDER_SOURCES render_bust.cc)
-  list(APPEND HAIRGAN_RENDER_LIBS hairgan_bust)
-endif()
-add_library(hairgan_render ${HAIRGAN_RENDER_SOURCES})
+add_library(hairgan_render render.cc render_bust.cc views.cc contact_sheet.cc)
 target_include_directories(hairgan_render PUBLIC ${HAIRGAN_SRC})
-target_link_libraries(hairgan_render PUBLIC ${HAIRGAN_RENDER_LIBS})
-if(TARGET hairgan_bust)
-  target_compile_definitions(hairgan_render PUBLIC HAIRGAN_RENDER_WITH_BUST=1)
-endif()
+target_link_libraries(hairgan_render PUBLIC hairgan_core hairgan_bust)
 
-set(HAIRGAN_RENDER_TEST_SOURCES render_test.cc views_test.cc contact_sheet_test.cc)
-if(TARGET hairgan_bust)
-  list(APPEND HAIRGAN_RENDER_TEST_SOURCES render_bust_test.cc)
-endif()
 hairgan_add_test(hairgan_render_test
-  SOURCES ${HAIRGAN_RENDER_TEST_SOURCES}
+  SOURCES render_test.cc render_bust_test.cc views_test.cc contact_sheet_test.cc
   LIBS hairgan_render hairgan_io)
 
 if(HAIRGAN_BUILD_BENCH)

@@ -1,0 +1,154 @@
+#include "hairgan/dataset/pairs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/core/file_util.h"
+#include "hairgan/core/random.h"
+#include "hairgan/dataset/dataset_builder.h"
+#include "hairgan/dataset/samples.h"
+#include "hairgan/hairgen/generate_hairstyle.h"
+#include "hairgan/hairgen/hairstyle_params.h"
+#include "hairgan/io/strand_io.h"
+
+namespace hairgan {
+namespace {
+
+namespace fs = std::filesystem;
+
+HairModel TestHairstyle(Family family, int strands, uint64_t seed) {
+  Rng rng(seed);
+  HairstyleParams p = RandomHairstyleParams(family, rng);
+  p.strand_count = strands;
+  p.points_per_strand = 40;
+  return GenerateHairstyle(p, Bust::Procedural());
+}
+
+TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
+  const HairModel hair = TestHairstyle(Family::kShoulderLength, 800, 3);
+  PairOptions o;
+  o.preset = "tiny";
+  Pose pose;
+  pose.angle_y_deg = 20;
+  const TrainingPair a = MakeTrainingPair(o, hair, Bust::Procedural(), pose, 77);
+  ASSERT_EQ(a.x.channels, 4);
+  ASSERT_EQ(a.x.width, 128);
+  ASSERT_EQ(a.y.depth, 12);
+  ASSERT_EQ(a.y.height, 16);
+  EXPECT_GE(a.orient_iterations, 3);
+  EXPECT_LE(a.orient_iterations, 5);
+  int hair_pixels = 0, bust_pixels = 0;
+  for (int v = 0; v < 128; ++v)
+    for (int u = 0; u < 128; ++u) {
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_GE(a.x.at(c, v, u), 0.0f);
+        ASSERT_LE(a.x.at(c, v, u), 1.0f);
+      }
+      const bool in_mask = a.mask[v * 128 + u] != 0;
+      hair_pixels += in_mask;
+      bust_pixels += a.x.at(3, v, u) > 0;
+      if (!in_mask) EXPECT_EQ(a.x.at(2, v, u), 0.0f);
+      if (in_mask) {  // the direction channels hold a unit vector
+        const double dx = 2 * a.x.at(0, v, u) - 1, dy = 2 * a.x.at(1, v, u) - 1;
+        EXPECT_NEAR(std::hypot(dx, dy), 1.0, 0.02);
+      }
+    }
+  EXPECT_GT(hair_pixels, 128 * 128 / 20);
+  EXPECT_GT(bust_pixels, 128 * 128 / 10);
+  int occupied = 0;
+  for (int d = 0; d < 12; ++d)
+    for (int h = 0; h < 16; ++h)
+      for (int w = 0; w < 16; ++w) occupied += a.y.Occupied(d, h, w);
+  EXPECT_GT(occupied, 20);
+  const TrainingPair b = MakeTrainingPair(o, hair, Bust::Procedural(), pose, 77);
+  EXPECT_EQ(a.x.data, b.x.data);
+  EXPECT_EQ(a.y.data, b.y.data);
+}
+
+// The same Gabor code that runs on photos, on a rendered procedural hairstyle, against the projected
+// direction of the front-most strand. Issue 3 asks for ≥ 90 % of confident pixels within 5°; measured
+// now: 0.65–0.75 within 5° and 0.80–0.84 within 10° (S = 512 and 1024, 3k and 10k strands), because
+// crossing strands and the front-most-strand reference disagree where hair layers cross. The bounds
+// below guard the measured level; the 90 % goal is open (see docs/orient.md).
+TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
+  const HairModel hair = TestHairstyle(Family::kLongStraight, 3000, 5);
+  RenderOptions ro;
+  ro.size = 512;
+  const Bust bust = Bust::Procedural();
+  const RenderResult r = RenderStrands(ro, hair, &bust);
+  std::vector<uint8_t> mask(512 * 512);
+  for (size_t i = 0; i < mask.size(); ++i) mask[i] = r.mask.pixels[i] > 0.5f;
+  OrientOptions oo;
+  oo.iterations = 3;
+  const OrientationField f = EstimateOrientation(oo, r.color, mask);
+  int confident = 0, good = 0, good10 = 0;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i] || f.confidence[i] < 0.5f) continue;
+    const double dx = r.direction.pixels[2 * i], dy = r.direction.pixels[2 * i + 1];
+    if (dx == 0 && dy == 0) continue;
+    ++confident;
+    const double truth = std::atan2(dy, dx);
+    const double error = UndirectedAngleDifference(f.angle[i], truth);
+    good += error < 5.0 * M_PI / 180;
+    good10 += error < 10.0 * M_PI / 180;
+  }
+  ASSERT_GT(confident, 2000);
+  EXPECT_GE(double(good) / confident, 0.70) << good << " of " << confident;
+  EXPECT_GE(double(good10) / confident, 0.82) << good10 << " of " << confident;
+}
+
+std::vector<uint8_t> Bytes(const fs::path& p) { return ReadFileBytes(p.string()); }
+
+TEST(DatasetBuilder, ShardsAndResumeGiveTheSamplesOfOneRun) {
+  const fs::path root = fs::temp_directory_path() / "hairgan_dataset_builder_test";
+  fs::remove_all(root);
+  fs::create_directories(root / "hair");
+  WriteHairModel((root / "hair" / "h000.data").string(), TestHairstyle(Family::kBob, 400, 1));
+  WriteHairModel((root / "hair" / "h001.data").string(), TestHairstyle(Family::kVeryShortCrop, 400, 2));
+  DatasetOptions o;
+  o.hairstyles_dir = (root / "hair").string();
+  o.poses = 2;
+  o.pair.preset = "tiny";
+  o.quiet = true;
+  o.output_dir = (root / "one").string();
+  const DatasetSummary whole = BuildDataset(o);
+  EXPECT_EQ(whole.samples, 8);  // 2 hairstyles × 2 mirrors × 2 poses
+  EXPECT_EQ(whole.written, 8);
+  EXPECT_GT(whole.bytes, 8 * (4 * 128 * 128 + 3 * 12 * 16 * 16));
+  o.output_dir = (root / "sharded").string();
+  o.shard_count = 3;
+  for (int i = 0; i < 3; ++i) {
+    o.shard_index = i;
+    BuildDataset(o);
+  }
+  const DatasetManifest merged = MergeShardManifests((root / "sharded").string());
+  const DatasetManifest one = ReadManifest((root / "one").string());
+  ASSERT_EQ(merged.samples.size(), 8u);
+  for (const SampleRecord& r : one.samples) {
+    EXPECT_EQ(Bytes(root / "one" / r.x_path), Bytes(root / "sharded" / r.x_path)) << r.id;
+    EXPECT_EQ(Bytes(root / "one" / r.y_path), Bytes(root / "sharded" / r.y_path)) << r.id;
+  }
+  // Both hairstyles' samples share their hairstyle's split; mirror images are marked.
+  for (const SampleRecord& r : one.samples) {
+    EXPECT_EQ(r.split, one.samples[r.hairstyle == "h000" ? 0 : 4].split);
+    EXPECT_EQ(r.mirror, r.id.find("_m1_") != std::string::npos);
+  }
+  // Resume: one sample removed, the rerun makes only that one, with the same bytes.
+  const SampleRecord& victim = one.samples[5];
+  const std::vector<uint8_t> before = Bytes(root / "one" / victim.x_path);
+  fs::remove(root / "one" / victim.x_path);
+  o.output_dir = (root / "one").string();
+  o.shard_index = 0;
+  o.shard_count = 1;
+  const DatasetSummary resumed = BuildDataset(o);
+  EXPECT_EQ(resumed.written, 1);
+  EXPECT_EQ(resumed.skipped, 7);
+  EXPECT_EQ(Bytes(root / "one" / victim.x_path), before);
+  fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace hairgan

@@ -57,12 +57,7 @@ void AddEvaluateCommand(CLI::App& app) {
     for (int64_t i = 0; i < n; ++i) {
       const train::Batch b = train::LoadBatch(source, {i}, 0);
       const torch::Tensor out = net::FastGeneratorForward(g.generator, b.maps);
-      Volume pred(3, static_cast<int>(out.size(2)), static_cast<int>(out.size(3)),
-                  static_cast<int>(out.size(4)));
-      std::memcpy(pred.data.data(), out.data_ptr<float>(), pred.data.size() * sizeof(float));
-      Volume truth = pred;
-      std::memcpy(truth.data.data(), b.volumes.contiguous().data_ptr<float>(),
-                  truth.data.size() * sizeof(float));
+      const Volume pred = net::VolumeFromTensor(out), truth = net::VolumeFromTensor(b.volumes);
       const VolumeMetrics m = CompareVolumes(pred, truth);
       all.push_back(m);
       std::printf("%-28s %7.4f %9.4f %7.4f %9.2f %11.2f\n", b.names[0].c_str(), m.iou, m.precision,

@@ -83,9 +83,7 @@ void AddPredictCommand(CLI::App& app) {
     const torch::Tensor in =
         torch::from_blob(const_cast<float*>(x.data.data()), {1, 4, x.height, x.width}).clone();
     const torch::Tensor out = net::FastGeneratorForward(g.generator, in);
-    Volume y(3, static_cast<int>(out.size(2)), static_cast<int>(out.size(3)),
-             static_cast<int>(out.size(4)));
-    std::memcpy(y.data.data(), out.data_ptr<float>(), y.data.size() * sizeof(float));
+    const Volume y = net::VolumeFromTensor(out);
     WriteVolumeNpy(*output, y, *int8);
     int64_t occupied = 0;
     for (int d = 0; d < y.depth; ++d)

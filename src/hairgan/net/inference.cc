@@ -1,5 +1,7 @@
 #include "hairgan/net/inference.h"
 
+#include <cstring>
+
 #include "hairgan/core/errors.h"
 #include "hairgan/net/conv3d_direct.h"
 
@@ -95,6 +97,14 @@ torch::Tensor FastGeneratorRefine(Generator& g, const torch::Tensor& volume,
 torch::Tensor FastGeneratorForward(Generator& g, const torch::Tensor& maps,
                                    const FastForwardOptions& options) {
   return FastGeneratorRefine(g, FastGeneratorHeads(g, maps, options), options);
+}
+
+Volume VolumeFromTensor(const torch::Tensor& volumes, int64_t index) {
+  const torch::Tensor v = volumes[index].to(torch::kCPU, torch::kFloat).contiguous();
+  Volume out(static_cast<int>(v.size(0)), static_cast<int>(v.size(1)), static_cast<int>(v.size(2)),
+             static_cast<int>(v.size(3)));
+  std::memcpy(out.data.data(), v.data_ptr<float>(), out.data.size() * sizeof(float));
+  return out;
 }
 
 }  // namespace hairgan::net

@@ -15,6 +15,7 @@
 
 #include <torch/torch.h>
 
+#include "hairgan/core/types.h"
 #include "hairgan/net/networks.h"
 
 namespace hairgan::net {
@@ -35,5 +36,9 @@ torch::Tensor FastGeneratorHeads(Generator& generator, const torch::Tensor& maps
                                  const FastForwardOptions& options = {});
 torch::Tensor FastGeneratorRefine(Generator& generator, const torch::Tensor& volume,
                                   const FastForwardOptions& options = {});
+
+// One sample of a volume batch as a core Volume: `volumes` [B, 3, D, H, W] (any device, float32),
+// sample `index` copied to the CPU.
+Volume VolumeFromTensor(const torch::Tensor& volumes, int64_t index = 0);
 
 }  // namespace hairgan::net

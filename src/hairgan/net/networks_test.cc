@@ -59,6 +59,20 @@ TEST_F(NetTest, TableShapesMatchForward) {
   EXPECT_EQ(feature, 6);
 }
 
+TEST(VolumeFromTensor, CopiesOneSampleInCOrder) {
+  const torch::Tensor t = torch::arange(2 * 3 * 2 * 3 * 4, torch::kFloat).reshape({2, 3, 2, 3, 4});
+  const Volume v = VolumeFromTensor(t, 1);
+  ASSERT_EQ(v.channels, 3);
+  ASSERT_EQ(v.depth, 2);
+  ASSERT_EQ(v.height, 3);
+  ASSERT_EQ(v.width, 4);
+  EXPECT_EQ(v.at(0, 0, 0, 0), 72.0f);  // sample 1 starts after 3·2·3·4 = 72 values
+  EXPECT_EQ(v.at(2, 1, 2, 3), t[1][2][1][2][3].item<float>());
+  // A non-contiguous view is copied in logical order.
+  const Volume p = VolumeFromTensor(t.permute({0, 1, 2, 4, 3}).contiguous().permute({0, 1, 2, 4, 3}), 1);
+  EXPECT_EQ(p.data, v.data);
+}
+
 TEST_F(NetTest, ExpandDepthPutsChannelKIntoSliceK) {
   torch::Tensor head = torch::zeros({2, 5, 3, 4});
   for (int k = 0; k < 5; ++k) head.select(1, k).fill_(10.0 * k);

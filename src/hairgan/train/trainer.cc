@@ -13,6 +13,7 @@
 #include "hairgan/core/random.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/eval/volume_metrics.h"
+#include "hairgan/net/inference.h"
 #include "hairgan/net/model_file.h"
 
 namespace hairgan::train {
@@ -197,13 +198,8 @@ nlohmann::json Validate(net::Generator& generator, const SampleSource& source, i
   std::vector<VolumeMetrics> all;
   for (int64_t i = 0; i < n; ++i) {
     const Batch b = LoadBatch(source, {i}, 0);
-    const torch::Tensor out = generator->forward(b.maps.to(device)).to(torch::kCPU).contiguous();
-    Volume pred(3, static_cast<int>(out.size(2)), static_cast<int>(out.size(3)),
-                static_cast<int>(out.size(4)));
-    std::memcpy(pred.data.data(), out.data_ptr<float>(), pred.data.size() * sizeof(float));
-    Volume truth = pred;
-    const torch::Tensor t = b.volumes.contiguous();
-    std::memcpy(truth.data.data(), t.data_ptr<float>(), truth.data.size() * sizeof(float));
+    const torch::Tensor out = generator->forward(b.maps.to(device));
+    const Volume pred = net::VolumeFromTensor(out), truth = net::VolumeFromTensor(b.volumes);
     all.push_back(CompareVolumes(pred, truth));
   }
   generator->train();

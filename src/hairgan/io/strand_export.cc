@@ -27,6 +27,17 @@ void AppendInt(std::string* out, int64_t v) {
   out->append(buf, result.ptr);
 }
 
+// Appends "x y z\n" (shortest round-trip decimals), the vertex line of the ASCII .ply and, after
+// a "v " prefix, of the .obj writer.
+void AppendPointLine(std::string* out, const Eigen::Vector3f& p) {
+  AppendFloat(out, p.x());
+  *out += ' ';
+  AppendFloat(out, p.y());
+  *out += ' ';
+  AppendFloat(out, p.z());
+  *out += '\n';
+}
+
 void WriteString(const std::string& path, const std::string& text) {
   AtomicWrite(path, [&](std::ostream& out) {
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -188,14 +199,7 @@ void WritePly(const std::string& path, const HairModel& model, const PlyWriteOpt
     t.reserve(t.size() + static_cast<size_t>(points) * 33 + static_cast<size_t>(edges) * 15);
     for (const Strand& s : model.strands) {
       if (s.size() < 2) continue;
-      for (const Eigen::Vector3f& p : s) {
-        AppendFloat(&t, p.x());
-        t += ' ';
-        AppendFloat(&t, p.y());
-        t += ' ';
-        AppendFloat(&t, p.z());
-        t += '\n';
-      }
+      for (const Eigen::Vector3f& p : s) AppendPointLine(&t, p);
     }
     int64_t base = 0;
     for (const Strand& s : model.strands) {
@@ -228,12 +232,7 @@ void WriteObj(const std::string& path, const HairModel& model, const ObjWriteOpt
     if (s.size() < 2) continue;
     for (const Eigen::Vector3f& p : s) {
       t += "v ";
-      AppendFloat(&t, p.x());
-      t += ' ';
-      AppendFloat(&t, p.y());
-      t += ' ';
-      AppendFloat(&t, p.z());
-      t += '\n';
+      AppendPointLine(&t, p);
     }
   }
   int64_t index = 1;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/strand_options.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/io/strand_io.h"
 
@@ -27,12 +28,7 @@ void AddConvertCommand(CLI::App& app) {
   cmd->add_option("input", args->in, "Strand file to read (.data or .hair)")->required();
   cmd->add_option("output", args->out, "File to write (.data, .hair, .usda, .ply or .obj)")
       ->required();
-  cmd->add_option(
-         "--lowercase-hair-frame", args->lower_case_frame,
-         "Frame of the points in a lower-case \"hair\" .hair file: neuralhdhair = the lab's "
-         "grid frame, converted to model space; model = already model space")
-      ->check(CLI::IsMember({"neuralhdhair", "model"}))
-      ->capture_default_str();
+  AddLowercaseHairFrameOption(cmd, &args->lower_case_frame);
   cmd->add_option("--usda-root-width", args->write.usda.root_width_m,
                   "USD: hair diameter at the root, metres, in (0, 0.01]")
       ->capture_default_str();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/strand_options.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/io/cyhair.h"
 #include "hairgan/io/hair_stats.h"
@@ -47,12 +48,7 @@ void AddInfoCommand(CLI::App& app) {
       "counts, points per strand and strand length (min / median / max), and the model-space "
       "bounding box");
   cmd->add_option("file", args->path, "Strand file (.data or .hair)")->required();
-  cmd->add_option(
-         "--lowercase-hair-frame", args->lower_case_frame,
-         "Frame of the points in a lower-case \"hair\" .hair file: neuralhdhair = the lab's "
-         "grid frame, converted to model space; model = already model space")
-      ->check(CLI::IsMember({"neuralhdhair", "model"}))
-      ->capture_default_str();
+  AddLowercaseHairFrameOption(cmd, &args->lower_case_frame);
   cmd->callback([args]() {
     const std::string& path = args->path;
     const std::string ext = FileExtension(path);

@@ -68,11 +68,42 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
   EXPECT_EQ(a.y.data, b.y.data);
 }
 
-// The same Gabor code that runs on photos, on a rendered procedural hairstyle, against the projected
-// direction of the front-most strand. Issue 3 asks for ≥ 90 % of confident pixels within 5°; measured
-// now: 0.65–0.75 within 5° and 0.80–0.84 within 10° (S = 512 and 1024, 3k and 10k strands), because
-// crossing strands and the front-most-strand reference disagree where hair layers cross. The bounds
-// below guard the measured level; the 90 % goal is open (see docs/orient.md).
+// The same Gabor code that runs on photos, on a rendered procedural hairstyle, against the
+// projected direction of the front-most strand. Issue 3 asks for ≥ 90 % of confident pixels within
+// 5°; measured (S = 512, 3k strands, 3 iterations): with V normalised by its maximum (q = 1, the
+// authors' choice) only 6.4 % of the mask reaches C ≥ 0.5, and 74.5 % / 86.4 % of those are within
+// 5° / 10°; with the default q = 0.9, 39.8 % of the mask reaches C ≥ 0.5, 46.8 % / 60.0 % of those
+// within 5° / 10°. Crossing strands and the front-most-strand reference disagree where hair layers
+// cross. The bounds below guard the measured levels; the 90 % goal is open (see docs/orient.md).
+struct AccuracyAtConfidence {
+  double coverage = 0, within5 = 0, within10 = 0;  // share of mask with C ≥ 0.5; accuracy there
+};
+
+AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
+                                             const std::vector<uint8_t>& mask, double quantile) {
+  OrientOptions oo;
+  oo.iterations = 3;
+  oo.normalize_quantile = quantile;
+  const OrientationField f = EstimateOrientation(oo, r.color, mask);
+  int in_mask = 0, confident = 0, good = 0, good10 = 0;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    const double dx = r.direction.pixels[2 * i], dy = r.direction.pixels[2 * i + 1];
+    if (!mask[i] || (dx == 0 && dy == 0)) continue;
+    ++in_mask;
+    if (f.confidence[i] < 0.5f) continue;
+    ++confident;
+    const double error = UndirectedAngleDifference(f.angle[i], std::atan2(dy, dx));
+    good += error < 5.0 * M_PI / 180;
+    good10 += error < 10.0 * M_PI / 180;
+  }
+  EXPECT_GT(confident, 2000);
+  AccuracyAtConfidence a;
+  a.coverage = double(confident) / std::max(1, in_mask);
+  a.within5 = double(good) / std::max(1, confident);
+  a.within10 = double(good10) / std::max(1, confident);
+  return a;
+}
+
 TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
   const HairModel hair = TestHairstyle(Family::kLongStraight, 3000, 5);
   RenderOptions ro;
@@ -81,23 +112,15 @@ TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
   const RenderResult r = RenderStrands(ro, hair, &bust);
   std::vector<uint8_t> mask(512 * 512);
   for (size_t i = 0; i < mask.size(); ++i) mask[i] = r.mask.pixels[i] > 0.5f;
-  OrientOptions oo;
-  oo.iterations = 3;
-  const OrientationField f = EstimateOrientation(oo, r.color, mask);
-  int confident = 0, good = 0, good10 = 0;
-  for (size_t i = 0; i < mask.size(); ++i) {
-    if (!mask[i] || f.confidence[i] < 0.5f) continue;
-    const double dx = r.direction.pixels[2 * i], dy = r.direction.pixels[2 * i + 1];
-    if (dx == 0 && dy == 0) continue;
-    ++confident;
-    const double truth = std::atan2(dy, dx);
-    const double error = UndirectedAngleDifference(f.angle[i], truth);
-    good += error < 5.0 * M_PI / 180;
-    good10 += error < 10.0 * M_PI / 180;
-  }
-  ASSERT_GT(confident, 2000);
-  EXPECT_GE(double(good) / confident, 0.70) << good << " of " << confident;
-  EXPECT_GE(double(good10) / confident, 0.82) << good10 << " of " << confident;
+  const AccuracyAtConfidence by_max = MeasureRenderedAccuracy(r, mask, 1.0);
+  const AccuracyAtConfidence by_default =
+      MeasureRenderedAccuracy(r, mask, OrientOptions().normalize_quantile);
+  EXPECT_GE(by_max.within5, 0.66);
+  EXPECT_GE(by_max.within10, 0.79);
+  EXPECT_LT(by_max.coverage, 0.12);  // the sparse confidence that q < 1 fixes
+  EXPECT_GE(by_default.coverage, 0.35);
+  EXPECT_GE(by_default.within5, 0.39);
+  EXPECT_GE(by_default.within10, 0.52);
 }
 
 std::vector<uint8_t> Bytes(const fs::path& p) { return ReadFileBytes(p.string()); }
@@ -107,7 +130,8 @@ TEST(DatasetBuilder, ShardsAndResumeGiveTheSamplesOfOneRun) {
   fs::remove_all(root);
   fs::create_directories(root / "hair");
   WriteHairModel((root / "hair" / "h000.data").string(), TestHairstyle(Family::kBob, 400, 1));
-  WriteHairModel((root / "hair" / "h001.data").string(), TestHairstyle(Family::kVeryShortCrop, 400, 2));
+  WriteHairModel((root / "hair" / "h001.data").string(),
+                 TestHairstyle(Family::kVeryShortCrop, 400, 2));
   DatasetOptions o;
   o.hairstyles_dir = (root / "hair").string();
   o.poses = 2;

@@ -185,7 +185,7 @@ HairstyleParams RandomHairstyleParams(Family family, Rng& rng) {
       break;
     case Family::kLongStraight:
       p.length_top = rng.Uniform(0.55, 0.75);
-      p.cut_y = rng.Uniform(1.25, 1.38);
+      p.cut_y = rng.Uniform(1.30, 1.46);
       p.cut_u_shape = rng.Uniform(0, 0.06);
       p.length_nape = rng.Uniform(0.85, 1.0);
       p.length_side = rng.Uniform(0.35, 0.75);

@@ -263,6 +263,9 @@ void OrientOptions::Check() const {
   CheckArgument(confidence_low >= 0 && confidence_low < confidence_high && confidence_high <= 1,
                 "orient: need 0 <= confidence_low < confidence_high <= 1");
   CheckArgument(
+      normalize_quantile > 0 && normalize_quantile <= 1,
+      "orient: normalize_quantile must be in (0, 1], got " + std::to_string(normalize_quantile));
+  CheckArgument(
       tile_size == 0 || (tile_size >= 2 * kernel_size && tile_size <= 4096),
       "orient: tile_size must be 0 or in [2 kernel_size, 4096], got " + std::to_string(tile_size));
 }
@@ -304,6 +307,25 @@ std::vector<float> GaborKernel(const OrientOptions& options, double theta) {
   }
   return taps;
 }
+
+namespace {
+
+// The q-quantile of V over the mask (the whole image when the mask is empty); q = 1 is the maximum.
+float VarianceQuantile(const std::vector<float>& variance, const std::vector<uint8_t>& mask,
+                       double q) {
+  std::vector<float> values;
+  values.reserve(variance.size());
+  for (size_t i = 0; i < variance.size(); ++i) {
+    if (mask.empty() || mask[i]) values.push_back(variance[i]);
+  }
+  if (values.empty()) return 0.0f;
+  const size_t rank =
+      std::min(values.size() - 1, static_cast<size_t>(q * (values.size() - 1) + 0.5));
+  std::nth_element(values.begin(), values.begin() + rank, values.end());
+  return values[rank];
+}
+
+}  // namespace
 
 OrientationField EstimateOrientation(const OrientOptions& options, const Image& image,
                                      const std::vector<uint8_t>& mask) {
@@ -347,11 +369,8 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
   OrientationField best = field;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     OrientationPass(options, tiling, *bank, input, field.angle, variance);
-    float max_variance = 0.0f;
-    for (size_t i = 0; i < pixels; ++i) {
-      if (mask.empty() || mask[i]) max_variance = std::max(max_variance, variance[i]);
-    }
-    const float scale = max_variance > 0 ? 1.0f / max_variance : 0.0f;
+    const float reference = VarianceQuantile(variance, mask, options.normalize_quantile);
+    const float scale = reference > 0 ? 1.0f / reference : 0.0f;
     const float low = static_cast<float>(options.confidence_low);
     const float range = static_cast<float>(options.confidence_high - options.confidence_low);
     for (size_t i = 0; i < pixels; ++i) {

@@ -8,15 +8,22 @@
 //        F_i = max(0, Gabor_i ⋆ I_k)  for the N orientations θ_i = π·i/N, i = 0 .. N−1;
 //        θ* = argmax_i F_i (refined to sub-bin precision when refine_peak, see below);
 //        V  = sqrt(Σ_i d(θ_i, θ*)·(F_i − F_max)²), d = undirected angular distance in radians;
-//        V ← V / max V (max over the mask when one is given, else over the whole image);
+//        V ← V / V_q, V_q = the normalize_quantile-quantile of V over the mask (the whole image
+//        without a mask). The authors normalise by max V (q = 1); on rendered strands a few
+//        high-contrast strand edges and highlights then push most of the hair below the clamp's
+//        low end, and the confidence is bright only on isolated strands (measured on cpu-preset
+//        pairs: most of the mask dark for black hair). q = 0.9 keeps the confidence in proportion
+//        to the image's own contrast, so dark and fair hair, renders and photos, look alike;
+//        values above V_q saturate at C = 1. (V and θ* of the next iteration do not depend on
+//        this scale: the Gabor responses are linear in the input.)
 //        C_k = clamp((V − confidence_low) / (confidence_high − confidence_low), 0, 1);
 //        "feeding back" (feedback = kVariance, the default): the next input is the normalised
-//        confidence measure BEFORE the clamp, I_{k+1} = V / max V (whole image, values in [0, 1],
-//        no DoG). feedback = kConfidence feeds the clamped C_k instead, as the authors' code does;
-//        its saturation adds harmonics that alias on fine regular patterns (measured on gratings of
-//        period 4.5 px after 3 iterations: mean error 9.2° at 20 angles, against 0.35° with
-//        kVariance and 0.65° after 1 iteration). The result is θ*, C of the LAST iteration, or per
-//        pixel of the iteration with the highest C when keep_best_iteration.
+//        confidence measure BEFORE the clamp, I_{k+1} = V / V_q (no DoG). feedback = kConfidence
+//        feeds the clamped C_k instead, as the authors' code does; its saturation adds harmonics
+//        that alias on fine regular patterns (measured on gratings of period 4.5 px after 3
+//        iterations: mean error 9.2° at 20 angles, against 0.35° with kVariance and 0.65° after 1
+//        iteration). The result is θ*, C of the LAST iteration, or per pixel of the iteration with
+//        the highest C when keep_best_iteration.
 //   4. confidence is set to 0 outside the mask (when a mask is given); angles are kept everywhere.
 //
 // Angle convention (used everywhere in orient/): θ ∈ [0, π) is an UNDIRECTED line orientation whose
@@ -77,6 +84,9 @@ struct OrientOptions {
   // Confidence clamp: C = clamp((V − low) / (high − low), 0, 1), 0 ≤ low < high ≤ 1.
   double confidence_low = 0.01;
   double confidence_high = 0.4;
+  // V is normalised by its q-quantile over the mask (the whole image without a mask), q in (0, 1];
+  // 1 = the maximum, as in the authors' code. See the header comment.
+  double normalize_quantile = 0.9;
   // What is fed back as the next iteration's input (see the header comment).
   enum class Feedback { kConfidence, kVariance };
   Feedback feedback = Feedback::kVariance;

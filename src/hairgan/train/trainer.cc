@@ -301,6 +301,12 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
     }
   }
   summary.first_step = trainer.step();
+  // The best validation IoU so far (restored from best_model.pt when resuming).
+  double best_iou = -1;
+  if (resume && fs::exists(run / "best_model.pt")) {
+    const nlohmann::json meta = net::LoadGenerator((run / "best_model.pt").string()).meta;
+    if (meta.contains("validation")) best_iou = meta["validation"].value("iou", -1.0);
+  }
   LoaderOptions lo;
   lo.batch_size = options.batch_size;
   lo.workers = options.loader_workers;
@@ -365,6 +371,12 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
                       v["directed_angle_deg"].get<double>(), v["undirected_angle_deg"].get<double>());
         AppendLine(run / "val_log.csv",
                    "step,iou,precision,recall,directed_angle_deg,undirected_angle_deg", line);
+        if (v["iou"].get<double>() > best_iou) {
+          best_iou = v["iou"].get<double>();
+          const nlohmann::json meta = {{"step", trainer.step()}, {"data", data_dir},
+                                       {"options", options.ToJson()}, {"validation", v}};
+          net::SaveGenerator((run / "best_model.pt").string(), trainer.generator(), meta);
+        }
       }
       if (r.step % options.checkpoint_every == 0) save();
     }

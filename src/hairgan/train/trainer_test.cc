@@ -11,6 +11,7 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/eval/volume_metrics.h"
+#include "hairgan/net/model_file.h"
 #include "hairgan/train/test_support.h"
 
 namespace hairgan::train {
@@ -101,6 +102,41 @@ TEST(Trainer, ResumeContinuesBitExactly) {
   EXPECT_TRUE(fs::exists(dir / "resumed" / "model.pt"));
   fs::remove_all(dir);
   SetThreadCount(0);
+}
+
+// best_model.pt holds the generator of the best validation IoU, also across a resume.
+TEST(Trainer, KeepsTheBestValidatedGenerator) {
+  at::set_num_threads(ThreadCount());
+  const fs::path dir = fs::temp_directory_path() / "hairgan_best_model_test";
+  fs::remove_all(dir);
+  auto source = std::make_shared<BlobSource>();
+  TrainOptions o = TinyTestOptions();
+  o.lr_g = 1e-3;
+  o.validate_every = 5;
+  o.validation_samples = 2;
+  o.checkpoint_every = 10;
+  o.iterations = 20;
+  RunTraining(o, "", dir.string(), false, source, source);
+  o.iterations = 40;
+  RunTraining(o, "", dir.string(), true, source, source);
+  std::ifstream log(dir / "val_log.csv");
+  std::string line;
+  std::getline(log, line);  // header
+  double best = -1;
+  int64_t best_step = 0, rows = 0;
+  while (std::getline(log, line)) {
+    ++rows;
+    const int64_t step = std::stoll(line.substr(0, line.find(',')));
+    const double iou = std::stod(line.substr(line.find(',') + 1));
+    if (iou > best) best = iou, best_step = step;
+  }
+  EXPECT_EQ(rows, 8);
+  net::LoadedGenerator g = net::LoadGenerator((dir / "best_model.pt").string());
+  EXPECT_EQ(g.meta["step"].get<int64_t>(), best_step);
+  EXPECT_NEAR(g.meta["validation"]["iou"].get<double>(), best, 1e-4);
+  // The stored generator is the one that scored it.
+  const double rescored = Validate(g.generator, *source, 2, torch::kCPU)["iou"].get<double>();
+  EXPECT_NEAR(rescored, best, 1e-4);
 }
 
 TEST(Trainer, CudaDeviceWorksOrFailsAtOnce) {

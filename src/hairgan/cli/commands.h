@@ -24,5 +24,6 @@ void AddHairstylesCommand(CLI::App& app);
 void AddSynthesizeCommand(CLI::App& app);
 void AddDatasetCommand(CLI::App& app);
 void AddPredictCommand(CLI::App& app);
+void AddPhotoCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

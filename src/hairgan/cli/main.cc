@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_PREDICT
   hairgan::cli::AddPredictCommand(app);
 #endif
+#if HAIRGAN_COMMAND_PHOTO
+  hairgan::cli::AddPhotoCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

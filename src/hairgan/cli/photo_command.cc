@@ -1,0 +1,87 @@
+// `hairgan photo PHOTO -o DIR`: the photo → X stage alone (photo/, paper §6.1), for inspection:
+// the aligned photo, the hair mask (editable, and accepted back with --mask), an overlay preview
+// and X as .npy.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/cli/commands.h"
+#include "hairgan/core/file_util.h"
+#include "hairgan/core/npy.h"
+#include "hairgan/core/threads.h"
+#include "hairgan/io/png.h"
+#include "hairgan/photo/photo_to_maps.h"
+
+namespace hairgan::cli {
+namespace {
+
+struct PhotoArgs {
+  std::string photo, output, bust_obj;
+  PhotoOptions options;
+};
+
+void RunPhoto(const PhotoArgs& args) {
+  const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
+  const PhotoResult r = PhotoToMaps(args.options, args.photo, bust);
+  MakeDirectories(args.output);
+  const std::string dir = args.output + "/";
+  WritePng(dir + "aligned.png", r.aligned);
+  const int s = r.aligned.width;
+  Image mask(s, s, 1);
+  for (size_t i = 0; i < r.mask.size(); ++i) mask.pixels[i] = r.mask[i] ? 1.0f : 0.0f;
+  WritePng(dir + "mask.png", mask);
+  WritePng(dir + "overlay.png", PhotoOverlay(r));
+  WriteNpy(dir + "x.npy", {r.x.channels, r.x.height, r.x.width}, r.x.data.data());
+  std::printf(
+      "%s: %d face(s), largest %.0f px wide; head rotation x %.1f° y %.1f° z %.1f°%s; "
+      "landmark rms %.1f mm\n",
+      args.photo.c_str(), r.face.face_count, r.face.box.Width(), r.alignment.pose.angle_x_deg,
+      r.alignment.pose.angle_y_deg, r.alignment.pose.angle_z_deg,
+      r.alignment.clamped ? " (clamped)" : "", 1000 * r.alignment.landmark_rms_m);
+  size_t hair = 0;
+  for (uint8_t m : r.mask) hair += m != 0;
+  std::printf("hair mask: %.1f %% of the %dx%d image (%s)\n", 100.0 * hair / r.mask.size(), s, s,
+              r.mask_from_file ? "from file" : "automatic");
+  double total = 0;
+  for (const auto& [stage, seconds] : r.timings) {
+    std::printf("  %-10s %7.3f s\n", stage.c_str(), seconds);
+    total += seconds;
+  }
+  std::printf("  %-10s %7.3f s\nwrote %saligned.png, mask.png, overlay.png, x.npy\n", "total",
+              total, dir.c_str());
+}
+
+}  // namespace
+
+void AddPhotoCommand(CLI::App& app) {
+  auto args = std::make_shared<PhotoArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "photo",
+      "Photo -> network input X: face landmarks, alignment to the bust, hair mask, orientation "
+      "maps. Writes DIR/aligned.png (model-space S x S), mask.png, overlay.png (directions over "
+      "the hair; green = detected landmarks, red = bust landmarks) and x.npy [4,S,S] float32");
+  cmd->add_option("photo", args->photo, "Portrait photo (JPEG, PNG, ...)")->required();
+  cmd->add_option("-o,--output", args->output, "Output folder")->required();
+  cmd->add_option("--preset", args->options.preset, "Size preset: paper (1024), cpu (512), tiny")
+      ->default_val("cpu");
+  cmd->add_option("--mask", args->options.mask_path,
+                  "Hair mask PNG (> 127 = hair) of the aligned S x S size or of the photo's size, "
+                  "replacing the automatic mask");
+  cmd->add_option("--bust", args->bust_obj, "Bust OBJ in model space (default: procedural bust)");
+  cmd->add_option("--predictor", args->options.face.predictor_path,
+                  "dlib 68-landmark shape predictor file")
+      ->default_val(FaceOptions{}.predictor_path);
+  cmd->add_option("--upsample", args->options.face.upsample,
+                  "Face detector up-sampling steps, 0..2 (each finds faces half as large)")
+      ->default_val(0);
+  cmd->add_option("--orient-iterations", args->options.orient.iterations,
+                  "Orientation iterations with confidence feedback, 1..10")
+      ->default_val(OrientOptions{}.iterations);
+  cmd->add_option("--grabcut-size", args->options.mask.work_size,
+                  "Resolution of the automatic mask's GrabCut, pixels, 64..1024")
+      ->default_val(HairMaskOptions{}.work_size);
+  cmd->callback([args]() { RunPhoto(*args); });
+}
+
+}  // namespace hairgan::cli

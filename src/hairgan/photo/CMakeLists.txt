@@ -1,0 +1,22 @@
+# photo: face landmarks (dlib), alignment to the bust, hair mask, photo → X (paper §6.1).
+find_package(dlib REQUIRED)
+add_library(hairgan_photo
+  align.cc
+  face.cc
+  growth_prior.cc
+  hair_mask.cc
+  photo_to_maps.cc
+  read_photo.cc
+)
+target_include_directories(hairgan_photo PUBLIC ${HAIRGAN_SRC} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(hairgan_photo
+  PUBLIC hairgan_core hairgan_io hairgan_bust hairgan_orient hairgan_dataset
+  PRIVATE ${OpenCV_LIBS} dlib::dlib)
+
+hairgan_add_test(hairgan_photo_test
+  SOURCES align_test.cc photo_test.cc
+  LIBS hairgan_photo ${OpenCV_LIBS})
+if(TARGET hairgan_photo_test)
+  target_compile_definitions(hairgan_photo_test PRIVATE
+    HAIRGAN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+endif()

@@ -1,0 +1,157 @@
+#include "hairgan/photo/face.h"
+
+#include <dlib/image_processing.h>
+#include <dlib/image_processing/frontal_face_detector.h>
+#include <dlib/image_transforms.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "hairgan/orient/orientation.h"
+
+namespace hairgan {
+namespace {
+
+struct DlibModels {
+  std::mutex mutex;
+  std::unique_ptr<dlib::frontal_face_detector> detector;
+  std::map<std::string, std::shared_ptr<const dlib::shape_predictor>> predictors;
+};
+
+DlibModels& Models() {
+  static DlibModels models;
+  return models;
+}
+
+std::shared_ptr<const dlib::shape_predictor> LoadPredictor(const std::string& path) {
+  DlibModels& m = Models();
+  std::lock_guard<std::mutex> lock(m.mutex);
+  auto it = m.predictors.find(path);
+  if (it != m.predictors.end()) return it->second;
+  if (!std::filesystem::is_regular_file(path))
+    throw IoError(path +
+                  ": no such file (dlib 68-landmark shape predictor; Debian package "
+                  "libdlib-data)");
+  auto predictor = std::make_shared<dlib::shape_predictor>();
+  try {
+    dlib::deserialize(path) >> *predictor;
+  } catch (const std::exception& e) {
+    throw FormatError(path, -1, std::string("not a dlib shape predictor: ") + e.what());
+  }
+  if (predictor->num_parts() != 68)
+    throw FormatError(path, -1,
+                      "shape predictor has " + std::to_string(predictor->num_parts()) +
+                          " landmarks, 68 expected");
+  m.predictors[path] = predictor;
+  return predictor;
+}
+
+std::vector<dlib::rectangle> Detect(const dlib::array2d<unsigned char>& grey, int upsample) {
+  DlibModels& m = Models();
+  std::lock_guard<std::mutex> lock(m.mutex);
+  if (!m.detector)
+    m.detector = std::make_unique<dlib::frontal_face_detector>(dlib::get_frontal_face_detector());
+  if (upsample == 0) return (*m.detector)(grey);
+  dlib::array2d<unsigned char> up;
+  dlib::assign_image(up, grey);
+  for (int i = 0; i < upsample; ++i) dlib::pyramid_up(up);
+  std::vector<dlib::rectangle> faces = (*m.detector)(up);
+  const double f = std::pow(2.0, -upsample);
+  for (dlib::rectangle& r : faces)
+    r = dlib::rectangle(std::lround(r.left() * f), std::lround(r.top() * f),
+                        std::lround(r.right() * f), std::lround(r.bottom() * f));
+  return faces;
+}
+
+// 8-bit luminance of an Image scaled by `scale` (area average when shrinking).
+dlib::array2d<unsigned char> GreyImage(const Image& photo, double scale) {
+  const std::vector<float> lum = Luminance(photo);
+  const int w = std::max(1, static_cast<int>(std::lround(photo.width * scale)));
+  const int h = std::max(1, static_cast<int>(std::lround(photo.height * scale)));
+  dlib::array2d<unsigned char> out(h, w);
+  const double sx = static_cast<double>(photo.width) / w,
+               sy = static_cast<double>(photo.height) / h;
+  for (int y = 0; y < h; ++y) {
+    const int y0 = static_cast<int>(y * sy), y1 = std::max(y0 + 1, static_cast<int>((y + 1) * sy));
+    for (int x = 0; x < w; ++x) {
+      const int x0 = static_cast<int>(x * sx),
+                x1 = std::max(x0 + 1, static_cast<int>((x + 1) * sx));
+      double sum = 0;
+      for (int yy = y0; yy < y1; ++yy)
+        for (int xx = x0; xx < x1; ++xx) sum += lum[static_cast<size_t>(yy) * photo.width + xx];
+      out[y][x] = static_cast<unsigned char>(
+          std::clamp(std::lround(255.0 * sum / ((x1 - x0) * (y1 - y0))), 0L, 255L));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void LoadFaceModels(const FaceOptions& options) {
+  LoadPredictor(options.predictor_path);
+  DlibModels& m = Models();
+  std::lock_guard<std::mutex> lock(m.mutex);
+  if (!m.detector)
+    m.detector = std::make_unique<dlib::frontal_face_detector>(dlib::get_frontal_face_detector());
+}
+
+void FaceOptions::Check() const {
+  CheckArgument(!predictor_path.empty(), "face predictor_path must not be empty");
+  CheckArgument(detection_max_side >= 128,
+                "face detection_max_side must be ≥ 128, got " + std::to_string(detection_max_side));
+  CheckArgument(upsample >= 0 && upsample <= 2,
+                "face upsample must be in [0, 2], got " + std::to_string(upsample));
+  CheckArgument(min_image_side >= 32,
+                "face min_image_side must be ≥ 32, got " + std::to_string(min_image_side));
+  CheckArgument(min_face_side >= 16,
+                "face min_face_side must be ≥ 16, got " + std::to_string(min_face_side));
+}
+
+FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
+                         const std::string& photo_name_for_errors) {
+  options.Check();
+  const std::string& name = photo_name_for_errors;
+  if (photo.width < options.min_image_side || photo.height < options.min_image_side)
+    throw InvalidArgument(name + ": photo of " + std::to_string(photo.width) + "x" +
+                          std::to_string(photo.height) + " pixels is too small (at least " +
+                          std::to_string(options.min_image_side) + "x" +
+                          std::to_string(options.min_image_side) + " needed)");
+  const auto predictor = LoadPredictor(options.predictor_path);
+
+  const int longer = std::max(photo.width, photo.height);
+  const double scale = std::min(1.0, static_cast<double>(options.detection_max_side) / longer);
+  const dlib::array2d<unsigned char> small = GreyImage(photo, scale);
+  const std::vector<dlib::rectangle> faces = Detect(small, options.upsample);
+  if (faces.empty()) throw FaceNotFound("no face found in " + name);
+  const dlib::rectangle* largest = &faces[0];
+  for (const dlib::rectangle& r : faces)
+    if (r.area() > largest->area()) largest = &r;
+
+  FaceDetection out;
+  out.face_count = static_cast<int>(faces.size());
+  const double inv = 1.0 / scale;
+  out.box = {largest->left() * inv, largest->top() * inv, (largest->right() + 1) * inv,
+             (largest->bottom() + 1) * inv};
+  if (out.box.Width() < options.min_face_side)
+    throw FaceNotFound("no face found in " + name + " large enough: the largest face is " +
+                       std::to_string(std::lround(out.box.Width())) + " pixels wide, at least " +
+                       std::to_string(options.min_face_side) + " needed");
+  // Landmarks on the full-resolution photo.
+  dlib::array2d<unsigned char> full_resolution;
+  if (scale != 1.0) full_resolution = GreyImage(photo, 1.0);
+  const dlib::array2d<unsigned char>& full = scale == 1.0 ? small : full_resolution;
+  const dlib::rectangle box(std::lround(out.box.left), std::lround(out.box.top),
+                            std::lround(out.box.right) - 1, std::lround(out.box.bottom) - 1);
+  const dlib::full_object_detection shape = (*predictor)(full, box);
+  out.landmarks.resize(landmarks68::kCount);
+  for (int i = 0; i < landmarks68::kCount; ++i)
+    out.landmarks[i] = Eigen::Vector2d(shape.part(i).x() + 0.5, shape.part(i).y() + 0.5);
+  return out;
+}
+
+}  // namespace hairgan

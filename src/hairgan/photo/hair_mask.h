@@ -1,0 +1,75 @@
+// Automatic hair segmentation of an aligned portrait, without a learned model (DESIGN.md §1).
+//
+// Method: OpenCV GrabCut (iterated graph cuts on colour Gaussian mixtures, Rother et al. 2004),
+// run on the aligned model-space image shrunk to `work_size`², seeded from geometry that the
+// alignment provides — the detected landmarks mapped into model space and the silhouette of the
+// posed bust (its depth map > 0), which lies where the head lies in the photo:
+//   definite background  the face: convex hull of the jaw (0–16), the eyes and the brows moved
+//                        `brow_drop` of the way down towards the eyes, shrunk by `face_shrink`;
+//                        the front of the neck (below the chin, narrower than the jaw);
+//                        everything farther than `max_hair_reach_m` from the head silhouette and
+//                        above the chin; pixels outside the photo;
+//   definite hair        the cap of the head silhouette above the brows by more than
+//                        `crown_fraction` of the brow → head-top distance ("up" is perpendicular
+//                        to the eye line), eroded by `crown_erode_m`;
+//   probable hair        the head silhouette above the eyes, grown by `hair_band_m`, and its
+//                        continuation down the sides to the chin (the face excluded);
+//   probable background  everything else (body, background, below the shoulders).
+// After `grabcut_iterations` iterations, the hair is the union of the (probable) foreground
+// components that touch the definite hair, holes smaller than `max_hole_fraction` of the hair area
+// are filled, the face stays excluded, and the mask is brought back to full size through a
+// smoothed up-sampling (bilinear of the blurred low-resolution mask, threshold ½).
+// Fails (the mask is then wrong, not an error) on bald heads (the crown seed is not hair), hair
+// of the background's colour, and headwear; `mask_path` (PhotoOptions) overrides it.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hairgan/core/types.h"
+
+namespace hairgan {
+
+struct HairMaskOptions {
+  int work_size = 256;           // GrabCut resolution, pixels (64 .. 1024)
+  int grabcut_iterations = 4;    // 1 .. 20
+  double face_shrink = 0.06;     // face hull shrunk by this fraction of its size, [0, 0.5]
+  double brow_drop = 0.35;       // brows moved this fraction towards the eyes, [0, 1]
+  double crown_fraction = 0.55;  // definite hair above brows + this × (head top − brows), (0, 1)
+  double crown_erode_m = 0.01;   // m, ≥ 0
+  double hair_band_m = 0.04;     // m, probable hair beyond the head silhouette, ≥ 0
+  double max_hair_reach_m = 0.14;   // m, definite background beyond this from the head, > band
+  double max_hole_fraction = 0.02;  // holes filled up to this fraction of the hair area, [0, 1]
+
+  void Check() const;  // throws InvalidArgument naming the field
+};
+
+// GrabCut seed labels, for inspection: [v·S + u] with 0 = definite background, 1 = definite hair,
+// 2 = probable background, 3 = probable hair (OpenCV's GC_* values), at the mask's full size.
+struct HairMaskSeeds {
+  int size = 0;
+  std::vector<uint8_t> labels;
+};
+
+// The hair mask of the aligned S × S image (RGB in [0, 1]): S·S bytes [v·S + u], 1 = hair.
+// `aligned_landmarks`: the 68 landmarks in model-image pixels at S (Alignment::PhotoToModel);
+// `bust_depth`: BustDepthMap of the posed bust at S (> 0 inside its silhouette); `coverage`:
+// empty or S·S bytes, 0 where the aligned image lies outside the photo. Throws InvalidArgument for
+// inconsistent sizes. `seeds`, when given, receives the seed labels.
+std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Image& aligned,
+                                      const std::vector<Eigen::Vector2d>& aligned_landmarks,
+                                      const std::vector<float>& bust_depth,
+                                      const std::vector<uint8_t>& coverage = {},
+                                      HairMaskSeeds* seeds = nullptr);
+
+// Reads a user mask PNG (grey or colour; > 127 = hair, on the luminance) for an S × S aligned
+// image or for the original photo (photo_width × photo_height, then warped by `warp`, a function
+// applied by the caller): returns the bytes and sets *is_photo_size. When both sizes are equal the
+// mask is taken as the aligned image's. Throws IoError / FormatError
+// naming the file, InvalidArgument naming the file and all three sizes when its size is neither.
+std::vector<uint8_t> ReadMaskPng(const std::string& path, int size, int photo_width,
+                                 int photo_height, bool* is_photo_size);
+
+}  // namespace hairgan

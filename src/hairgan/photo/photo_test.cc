@@ -1,0 +1,333 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/core/errors.h"
+#include "hairgan/core/file_util.h"
+#include "hairgan/core/model_space.h"
+#include "hairgan/io/png.h"
+#include "hairgan/photo/face.h"
+#include "hairgan/photo/photo_to_maps.h"
+#include "hairgan/photo/read_photo.h"
+
+namespace hairgan {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kAstronaut = std::string(HAIRGAN_EXAMPLES_DIR) + "/astronaut.png";
+
+const Bust& TestBust() {
+  static const Bust bust = Bust::Procedural();
+  return bust;
+}
+
+std::string TempPath(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "hairgan_photo_test";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+void WriteBytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+template <typename F>
+std::string ErrorMessage(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// The whole chain on the astronaut at the cpu preset, once per process.
+const PhotoResult& Astronaut() {
+  static const PhotoResult result = PhotoToMaps(PhotoOptions{}, kAstronaut, TestBust());
+  return result;
+}
+
+double Fraction(const std::vector<uint8_t>& mask) {
+  size_t n = 0;
+  for (uint8_t m : mask) n += m != 0;
+  return static_cast<double>(n) / mask.size();
+}
+
+TEST(ReadPhoto, AstronautIsRgbInUnitRange) {
+  const Image photo = ReadPhoto(kAstronaut);
+  EXPECT_EQ(photo.width, 512);
+  EXPECT_EQ(photo.height, 512);
+  EXPECT_EQ(photo.channels, 3);
+  // Colour order RGB: the suit's US flag patch aside, the picture is dominated by the orange suit
+  // (red > blue on average).
+  double r = 0, b = 0;
+  for (size_t i = 0; i < photo.pixels.size(); i += 3) {
+    r += photo.pixels[i];
+    b += photo.pixels[i + 2];
+  }
+  EXPECT_GT(r, 1.1 * b);
+  // Same samples as OpenCV's own decode, channels swapped.
+  const cv::Mat bgr = cv::imread(kAstronaut, cv::IMREAD_COLOR);
+  EXPECT_FLOAT_EQ(photo.at(100, 200, 0), bgr.at<cv::Vec3b>(200, 100)[2] / 255.0f);
+  EXPECT_FLOAT_EQ(photo.at(100, 200, 2), bgr.at<cv::Vec3b>(200, 100)[0] / 255.0f);
+}
+
+TEST(ReadPhoto, AppliesExifOrientation) {
+  // 64 × 32 picture, left half white; an APP1 Exif segment with Orientation = 6 ("rotate 90° CW
+  // to display") inserted after SOI. Displayed: 32 wide, 64 high, the white half on top.
+  cv::Mat picture(32, 64, CV_8UC3, cv::Scalar(0, 0, 0));
+  picture(cv::Rect(0, 0, 32, 32)).setTo(cv::Scalar(255, 255, 255));
+  std::vector<uint8_t> jpeg;
+  cv::imencode(".jpg", picture, jpeg, {cv::IMWRITE_JPEG_QUALITY, 95});
+  const std::vector<uint8_t> app1 = {
+      0xFF, 0xE1, 0x00, 0x22, 'E',  'x',  'i',  'f',  0,    0,  // marker, length 34, "Exif\0\0"
+      'M',  'M',  0x00, 0x2A, 0x00, 0x00, 0x00, 0x08,           // TIFF header, IFD at 8
+      0x00, 0x01,                                               // one entry
+      0x01, 0x12, 0x00, 0x03, 0x00, 0x00, 0x00, 0x01, 0x00, 0x06, 0x00, 0x00,  // Orientation = 6
+      0x00, 0x00, 0x00, 0x00};                                                 // no next IFD
+  jpeg.insert(jpeg.begin() + 2, app1.begin(), app1.end());
+  const std::string path = TempPath("exif6.jpg");
+  WriteBytes(path, jpeg);
+  const Image photo = ReadPhoto(path);
+  ASSERT_EQ(photo.width, 32);
+  ASSERT_EQ(photo.height, 64);
+  EXPECT_GT(photo.at(16, 10, 0), 0.9f);
+  EXPECT_LT(photo.at(16, 54, 0), 0.1f);
+}
+
+TEST(ReadPhoto, TruncatedFilesNameTheFile) {
+  const std::vector<uint8_t> png = ReadFileBytes(kAstronaut);
+  const std::string png_path = TempPath("truncated.png");
+  WriteBytes(png_path, std::vector<uint8_t>(png.begin(), png.begin() + png.size() / 2));
+  EXPECT_NE(ErrorMessage([&] { ReadPhoto(png_path); }).find(png_path), std::string::npos);
+
+  std::vector<uint8_t> jpeg;
+  cv::imencode(".jpg", cv::imread(kAstronaut), jpeg);
+  const std::string jpeg_path = TempPath("truncated.jpg");
+  WriteBytes(jpeg_path, std::vector<uint8_t>(jpeg.begin(), jpeg.begin() + jpeg.size() * 2 / 3));
+  const std::string message = ErrorMessage([&] { ReadPhoto(jpeg_path); });
+  EXPECT_NE(message.find(jpeg_path), std::string::npos) << message;
+  EXPECT_NE(message.find("truncated"), std::string::npos) << message;
+  // The complete JPEG reads.
+  const std::string full_path = TempPath("full.jpg");
+  WriteBytes(full_path, jpeg);
+  EXPECT_EQ(ReadPhoto(full_path).width, 512);
+
+  const std::string missing = TempPath("does_not_exist.png");
+  EXPECT_THROW(ReadPhoto(missing), IoError);
+}
+
+TEST(DetectFace, AstronautHasOnePlausibleFace) {
+  const FaceDetection face = DetectFace({}, ReadPhoto(kAstronaut), kAstronaut);
+  EXPECT_EQ(face.face_count, 1);
+  ASSERT_EQ(face.landmarks.size(), 68u);
+  Eigen::Vector2d eye_a = Eigen::Vector2d::Zero(), eye_b = Eigen::Vector2d::Zero();
+  for (int i = 36; i < 42; ++i) eye_a += face.landmarks[i] / 6;
+  for (int i = 42; i < 48; ++i) eye_b += face.landmarks[i] / 6;
+  const Eigen::Vector2d mouth = 0.5 * (face.landmarks[48] + face.landmarks[54]);
+  // Eyes above the nose tip above the mouth above the chin (rows grow downwards); the person's
+  // right eye (36–41) on the left of the picture.
+  EXPECT_LT(eye_a.y(), face.landmarks[30].y());
+  EXPECT_LT(eye_b.y(), face.landmarks[30].y());
+  EXPECT_LT(face.landmarks[30].y(), mouth.y());
+  EXPECT_LT(mouth.y(), face.landmarks[8].y());
+  EXPECT_LT(eye_a.x(), eye_b.x());
+  // Her face is about 110 px wide in the 512² picture: eyes 40–80 px apart.
+  const double interocular = (eye_b - eye_a).norm();
+  EXPECT_GT(interocular, 40);
+  EXPECT_LT(interocular, 80);
+  EXPECT_GT(face.box.Width(), 80);
+  for (const Eigen::Vector2d& l : face.landmarks) {
+    EXPECT_GT(l.x(), face.box.left - 0.3 * face.box.Width());
+    EXPECT_LT(l.x(), face.box.right + 0.3 * face.box.Width());
+  }
+}
+
+TEST(DetectFace, NoFaceInAGradient) {
+  Image grey(300, 240, 3);
+  for (int v = 0; v < 240; ++v)
+    for (int u = 0; u < 300; ++u)
+      for (int c = 0; c < 3; ++c) grey.at(u, v, c) = (u + v) / 540.0f;
+  const std::string path = TempPath("gradient.png");
+  WritePng(path, grey);
+  const std::string message = ErrorMessage([&] { PhotoToMaps({}, path, TestBust()); });
+  EXPECT_NE(message.find("no face found in " + path), std::string::npos) << message;
+  EXPECT_THROW(DetectFace({}, ReadPhoto(path), path), FaceNotFound);
+}
+
+TEST(DetectFace, TooSmallPhotoGivesSizes) {
+  const std::string path = TempPath("small.png");
+  WritePng(path, Image(100, 90, 3, 0.5f));
+  const std::string message = ErrorMessage([&] { PhotoToMaps({}, path, TestBust()); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("100x90"), std::string::npos) << message;
+  EXPECT_NE(message.find("128x128"), std::string::npos) << message;
+  // A face smaller than min_face_side: the astronaut shrunk to 160² (face ≈ 35 px).
+  cv::Mat small;
+  cv::resize(cv::imread(kAstronaut), small, cv::Size(160, 160), 0, 0, cv::INTER_AREA);
+  const std::string tiny_face = TempPath("tiny_face.png");
+  cv::imwrite(tiny_face, small);
+  FaceOptions upsampled;
+  upsampled.upsample = 1;  // so the detector sees the small face at all
+  const std::string face_message =
+      ErrorMessage([&] { DetectFace(upsampled, ReadPhoto(tiny_face), tiny_face); });
+  EXPECT_NE(face_message.find("no face found in " + tiny_face), std::string::npos) << face_message;
+}
+
+TEST(PhotoToMaps, AstronautAlignedOntoTheBust) {
+  const PhotoResult& r = Astronaut();
+  const int s = 512;
+  ASSERT_EQ(r.aligned.width, s);
+  EXPECT_EQ(r.x.channels, 4);
+  EXPECT_EQ(r.x.width, s);
+  // The aligned eyes and nose lie near the posed bust's. The tolerance is wide because the
+  // procedural bust's face is proportioned unlike hers (eye–mouth distance 1.8 interocular
+  // distances on the bust, 0.87 on her face), so no similarity fits all landmarks; measured:
+  // eye midpoint and nose tip within about 1 cm, rms 15.6 mm.
+  const std::vector<Eigen::Vector2d> bust = ProjectBustLandmarks(r.posed_bust, Pose(), s);
+  const ImageCamera camera(s);
+  auto mid = [](const std::vector<Eigen::Vector2d>& l) {
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    for (int i = 36; i < 48; ++i) m += l[i] / 12.0;
+    return m;
+  };
+  EXPECT_LT((mid(bust) - mid(r.aligned_landmarks)).norm() * camera.pixel_size(), 0.015);
+  EXPECT_LT((bust[30] - r.aligned_landmarks[30]).norm() * camera.pixel_size(), 0.012);
+  EXPECT_LT(r.alignment.landmark_rms_m, 0.02);
+  // The face is the bust's size: the aligned outer-eye-corner distance is within 40 % of the
+  // bust's (measured 1.30: the fit enlarges her face to approach the bust's longer face).
+  const double eyes = (r.aligned_landmarks[36] - r.aligned_landmarks[45]).norm();
+  const double bust_eyes = (bust[36] - bust[45]).norm();
+  EXPECT_NEAR(eyes / bust_eyes, 1.0, 0.4);
+  // Her head is turned a little (within the training range) and the fit is not clamped.
+  EXPECT_FALSE(r.alignment.clamped);
+  EXPECT_LT(std::abs(r.alignment.pose.angle_y_deg), 30);
+  // Timings of all stages are reported.
+  ASSERT_EQ(r.timings.size(), 10u);
+  EXPECT_EQ(r.timings.front().first, "read");
+  EXPECT_EQ(r.timings.back().first, "encode");
+}
+
+TEST(PhotoToMaps, AstronautMaskCoversHairNotFace) {
+  const PhotoResult& r = Astronaut();
+  const int s = r.aligned.width;
+  const double fraction = Fraction(r.mask);
+  EXPECT_GT(fraction, 0.04);
+  EXPECT_LT(fraction, 0.20);
+  // Mostly outside the face landmark hull.
+  std::vector<cv::Point> points;
+  for (int i = 0; i < 27; ++i)
+    points.emplace_back(std::lround(r.aligned_landmarks[i].x()),
+                        std::lround(r.aligned_landmarks[i].y()));
+  std::vector<cv::Point> hull;
+  cv::convexHull(points, hull);
+  cv::Mat face = cv::Mat::zeros(s, s, CV_8U);
+  cv::fillConvexPoly(face, hull, cv::Scalar(1));
+  size_t hair = 0, hair_in_face = 0;
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u) {
+      if (!r.mask[static_cast<size_t>(v) * s + u]) continue;
+      ++hair;
+      hair_in_face += face.at<uint8_t>(v, u);
+    }
+  EXPECT_LT(static_cast<double>(hair_in_face) / hair, 0.1);
+  // The hair sits on the head: above the chin and mostly above the eyes.
+  size_t above_eyes = 0;
+  const double eye_v = 0.5 * (r.aligned_landmarks[36].y() + r.aligned_landmarks[45].y());
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u)
+      if (r.mask[static_cast<size_t>(v) * s + u] && v < eye_v) ++above_eyes;
+  EXPECT_GT(static_cast<double>(above_eyes) / hair, 0.6);
+  // X: hair channels only inside the mask, depth only on the bust.
+  for (size_t i = 0; i < r.mask.size(); ++i) {
+    const int v = static_cast<int>(i / s), u = static_cast<int>(i % s);
+    if (!r.mask[i]) {
+      ASSERT_EQ(r.x.at(0, v, u), 0.0f);
+      ASSERT_EQ(r.x.at(2, v, u), 0.0f);
+    }
+    ASSERT_EQ(r.x.at(3, v, u), r.bust_depth[i]);
+  }
+}
+
+TEST(PhotoToMaps, DirectionsFollowTheGrowthPrior) {
+  // On the hair above the eyes, the directed field points away from the crown or down: few
+  // pixels point up.
+  const PhotoResult& r = Astronaut();
+  const int s = r.aligned.width;
+  size_t n = 0, up = 0;
+  for (size_t i = 0; i < r.mask.size(); ++i) {
+    if (!r.mask[i]) continue;
+    ++n;
+    if (r.directions.dy[i] > 0.7f) ++up;
+  }
+  ASSERT_GT(n, 0u);
+  EXPECT_LT(static_cast<double>(up) / n, 0.15);
+  (void)s;
+}
+
+TEST(PhotoToMaps, UserMaskOverridesAndWrongSizeIsNamed) {
+  // Aligned-size mask: used as given.
+  const int s = 512;
+  Image mask(s, s, 1, 0.0f);
+  for (int v = 100; v < 200; ++v)
+    for (int u = 150; u < 350; ++u) mask.at(u, v) = 1.0f;
+  const std::string path = TempPath("mask_aligned.png");
+  WritePng(path, mask);
+  PhotoOptions options;
+  options.mask_path = path;
+  const PhotoResult r = PhotoToMaps(options, kAstronaut, TestBust());
+  EXPECT_TRUE(r.mask_from_file);
+  EXPECT_NEAR(Fraction(r.mask), 100.0 * 200 / (s * s), 1e-9);
+
+  const std::string wrong = TempPath("mask_wrong.png");
+  WritePng(wrong, Image(100, 50, 1, 1.0f));
+  options.mask_path = wrong;
+  const std::string message = ErrorMessage([&] { PhotoToMaps(options, kAstronaut, TestBust()); });
+  EXPECT_NE(message.find(wrong), std::string::npos) << message;
+  EXPECT_NE(message.find("100x50"), std::string::npos) << message;
+  EXPECT_NE(message.find("512x512"), std::string::npos) << message;
+}
+
+TEST(PhotoToMaps, PhotoSizedMaskIsWarped) {
+  // A photo-sized mask (the astronaut at 600² so it differs from S) of the top-left quarter.
+  cv::Mat big;
+  cv::resize(cv::imread(kAstronaut), big, cv::Size(600, 600), 0, 0, cv::INTER_CUBIC);
+  const std::string photo = TempPath("astronaut600.png");
+  cv::imwrite(photo, big);
+  Image mask(600, 600, 1, 0.0f);
+  for (int v = 0; v < 300; ++v)
+    for (int u = 0; u < 300; ++u) mask.at(u, v) = 1.0f;
+  const std::string path = TempPath("mask_photo.png");
+  WritePng(path, mask);
+  PhotoOptions options;
+  options.preset = "tiny";
+  options.mask_path = path;
+  const PhotoResult r = PhotoToMaps(options, photo, TestBust());
+  const int s = r.aligned.width;
+  // Model pixel centres whose photo position lies clearly inside / outside the quarter.
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u) {
+      const Eigen::Vector2d q = r.alignment.ModelToPhoto({u + 0.5, v + 0.5});
+      const bool inside = q.x() > 5 && q.y() > 5 && q.x() < 295 && q.y() < 295;
+      const bool outside = q.x() > 305 || q.y() > 305 || q.x() < -5 || q.y() < -5;
+      if (inside) {
+        EXPECT_EQ(r.mask[static_cast<size_t>(v) * s + u], 1) << u << "," << v;
+      }
+      if (outside) {
+        EXPECT_EQ(r.mask[static_cast<size_t>(v) * s + u], 0) << u << "," << v;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace hairgan

@@ -1,0 +1,119 @@
+#include "hairgan/photo/photo_to_maps.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/core/model_space.h"
+#include "hairgan/dataset/pose.h"
+#include "hairgan/photo/read_photo.h"
+
+namespace hairgan {
+namespace {
+
+class StageTimer {
+ public:
+  explicit StageTimer(std::vector<std::pair<std::string, double>>* timings) : timings_(timings) {}
+  void Done(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    timings_->emplace_back(stage, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>>* timings_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+void PhotoOptions::Check() const {
+  GetPreset(preset);
+  face.Check();
+  align.Check();
+  mask.Check();
+  orient.Check();
+  diffuse.Check();
+  prior.Check();
+}
+
+PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_path,
+                        const Bust& bust) {
+  options.Check();
+  const int s = GetPreset(options.preset).image_size;
+  PhotoResult r(bust);
+  StageTimer timer(&r.timings);
+
+  const Image photo = ReadPhoto(photo_path);
+  r.photo_width = photo.width;
+  r.photo_height = photo.height;
+  timer.Done("read");
+  LoadFaceModels(options.face);
+  timer.Done("models");
+  r.face = DetectFace(options.face, photo, photo_path);
+  timer.Done("detect");
+  r.alignment = AlignToBust(options.align, r.face.landmarks, bust, s);
+  for (const Eigen::Vector2d& q : r.face.landmarks)
+    r.aligned_landmarks.push_back(r.alignment.PhotoToModel(q));
+  timer.Done("align");
+  r.aligned = WarpToModelSpace(photo, r.alignment, s, &r.coverage);
+  timer.Done("warp");
+  r.posed_bust = PoseBust(r.alignment.pose, bust);
+  r.bust_depth = BustDepthMap(r.posed_bust, s);
+  timer.Done("depth");
+  if (!options.mask_path.empty()) {
+    bool photo_size = false;
+    std::vector<uint8_t> user =
+        ReadMaskPng(options.mask_path, s, photo.width, photo.height, &photo_size);
+    r.mask = photo_size ? WarpMaskToModelSpace(user, photo.width, photo.height, r.alignment, s)
+                        : std::move(user);
+    r.mask_from_file = true;
+  } else {
+    r.mask = EstimateHairMask(options.mask, r.aligned, r.aligned_landmarks, r.bust_depth,
+                              r.coverage, &r.mask_seeds);
+  }
+  timer.Done("mask");
+  const OrientationField field = EstimateOrientation(options.orient, r.aligned, r.mask);
+  timer.Done("orient");
+  const DirectionField prior = GrowthPrior(options.prior, r.posed_bust, s);
+  const DirectionField directed = ResolveAmbiguity(field, prior);
+  r.directions = DiffuseDirections(options.diffuse, directed, r.mask);
+  timer.Done("directions");
+  r.x = EncodeMaps(r.directions, r.mask, r.bust_depth);
+  timer.Done("encode");
+  return r;
+}
+
+Image PhotoOverlay(const PhotoResult& result) {
+  const int s = result.aligned.width;
+  Image out = result.aligned;
+  const Image colours =
+      DirectionColorView(result.directions, result.mask, /*use_confidence=*/false);
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u) {
+      if (!result.mask[static_cast<size_t>(v) * s + u]) {
+        for (int c = 0; c < 3; ++c) out.at(u, v, c) *= 0.6f;
+        continue;
+      }
+      for (int c = 0; c < 3; ++c)
+        out.at(u, v, c) = 0.35f * out.at(u, v, c) + 0.65f * colours.at(u, v, c);
+    }
+  auto dot = [&](const Eigen::Vector2d& p, float r, float g, float b) {
+    const int radius = std::max(1, s / 256);
+    for (int dv = -radius; dv <= radius; ++dv)
+      for (int du = -radius; du <= radius; ++du) {
+        const int u = static_cast<int>(std::floor(p.x())) + du;
+        const int v = static_cast<int>(std::floor(p.y())) + dv;
+        if (u < 0 || v < 0 || u >= s || v >= s) continue;
+        out.at(u, v, 0) = r;
+        out.at(u, v, 1) = g;
+        out.at(u, v, 2) = b;
+      }
+  };
+  for (const Eigen::Vector2d& p : ProjectBustLandmarks(result.posed_bust, Pose(), s))
+    dot(p, 1, 0, 0);
+  for (const Eigen::Vector2d& p : result.aligned_landmarks) dot(p, 0, 1, 0);
+  return out;
+}
+
+}  // namespace hairgan

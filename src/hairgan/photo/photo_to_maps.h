@@ -1,0 +1,81 @@
+// Photo → network input X (paper §6.1, DESIGN.md §1, §3, §7).
+//
+//   photo file ──ReadPhoto (EXIF orientation, RGB)──► photo
+//   photo ──DetectFace (dlib: largest face, 68 landmarks)──► landmarks
+//   landmarks ──AlignToBust──► s, t (for the image) and the head rotation r (for the bust)
+//   photo ──WarpToModelSpace(s, t)──► aligned S × S image (the model-space camera of the box)
+//   bust ──PoseBust(r) (dataset/pose.h: rotation about the box centre)──► posed bust ──► depth map
+//   aligned image ──EstimateHairMask (GrabCut seeded from landmarks + bust) or mask_path──► mask
+//   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──
+//     EncodeMaps(depth)──► X [4, S, S]
+// The orientation chain and its options are those of the training pairs (dataset/pairs.cc), so
+// photo X and training X are computed alike; only the ambiguity reference differs (the strand
+// directions there, the growth prior here). The training pairs draw 3 to 5 orientation
+// iterations per sample; photos use `orient.iterations` (default 3, inside that range).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/core/types.h"
+#include "hairgan/orient/direction.h"
+#include "hairgan/orient/orientation.h"
+#include "hairgan/photo/align.h"
+#include "hairgan/photo/face.h"
+#include "hairgan/photo/growth_prior.h"
+#include "hairgan/photo/hair_mask.h"
+
+namespace hairgan {
+
+struct PhotoOptions {
+  std::string preset = "cpu";  // S = the preset's image size (core/model_space.h)
+  FaceOptions face;
+  AlignOptions align;
+  HairMaskOptions mask;
+  // A user hair mask PNG (> 127 = hair) replacing the automatic one: of the aligned S × S size or
+  // of the original photo's size (then warped like the photo); "" = automatic.
+  std::string mask_path;
+  OrientOptions orient;
+  DiffuseOptions diffuse;
+  GrowthPriorOptions prior;
+
+  void Check() const;  // throws InvalidArgument naming the field
+};
+
+struct PhotoResult {
+  explicit PhotoResult(const Bust& bust) : posed_bust(bust) {}
+
+  Image aligned;                  // S × S RGB in [0, 1], model-space camera
+  std::vector<uint8_t> coverage;  // S·S, 1 where the aligned image lies inside the photo
+  std::vector<uint8_t> mask;      // S·S hair mask [v·S + u], 1 = hair
+  bool mask_from_file = false;    // mask_path was used
+  HairMaskSeeds mask_seeds;       // GrabCut seeds (empty when mask_from_file)
+  Maps x;                         // [4, S, S], DESIGN.md §3
+  FaceDetection face;             // in photo pixels
+  std::vector<Eigen::Vector2d> aligned_landmarks;  // the 68 landmarks in model-image pixels at S
+  Alignment alignment;                             // at size S
+  Bust posed_bust;                                 // the bust after the head rotation
+  std::vector<float> bust_depth;  // S·S depth map of the posed bust (= X channel 3)
+  DirectionField directions;      // directed, diffused (what X channels 0–2 encode)
+  int photo_width = 0, photo_height = 0;
+  // Seconds per stage, in pipeline order: read, models (the one-off dlib model load, 0 once
+  // cached in the process), detect, align, warp, depth, mask, orient,
+  // directions (ambiguity + diffusion), encode.
+  std::vector<std::pair<std::string, double>> timings;
+};
+
+// The chain of the header comment. `bust` is the unposed bust (Bust::Procedural() or an OBJ).
+// Errors: ReadPhoto's (IoError / FormatError naming the file), DetectFace's (FaceNotFound "no face
+// found in PHOTO", InvalidArgument for a too small photo or face, with sizes), ReadMaskPng's
+// (wrong size: InvalidArgument naming the file and the sizes), InvalidArgument for options.
+PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_path,
+                        const Bust& bust);
+
+// For eyes: the aligned image with the hair mask tinted, the directions (DirectionColorView)
+// blended into the mask, the detected landmarks (green) and the bust's projected landmarks (red)
+// drawn; S × S RGB.
+Image PhotoOverlay(const PhotoResult& result);
+
+}  // namespace hairgan

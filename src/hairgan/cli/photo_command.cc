@@ -32,6 +32,14 @@ void RunPhoto(const PhotoArgs& args) {
   for (size_t i = 0; i < r.mask.size(); ++i) mask.pixels[i] = r.mask[i] ? 1.0f : 0.0f;
   WritePng(dir + "mask.png", mask);
   WritePng(dir + "overlay.png", PhotoOverlay(r));
+  if (!r.mask_seeds.labels.empty()) {
+    // GrabCut seeds: black = background, white = hair, dark / light grey = probable ones.
+    static const float kGrey[4] = {0.0f, 1.0f, 0.33f, 0.67f};
+    Image seeds(s, s, 1);
+    for (size_t i = 0; i < r.mask_seeds.labels.size(); ++i)
+      seeds.pixels[i] = kGrey[r.mask_seeds.labels[i] & 3];
+    WritePng(dir + "seeds.png", seeds);
+  }
   WriteNpy(dir + "x.npy", {r.x.channels, r.x.height, r.x.width}, r.x.data.data());
   std::printf(
       "%s: %d face(s), largest %.0f px wide; head rotation x %.1f° y %.1f° z %.1f°%s; "
@@ -48,8 +56,8 @@ void RunPhoto(const PhotoArgs& args) {
     std::printf("  %-10s %7.3f s\n", stage.c_str(), seconds);
     total += seconds;
   }
-  std::printf("  %-10s %7.3f s\nwrote %saligned.png, mask.png, overlay.png, x.npy\n", "total",
-              total, dir.c_str());
+  std::printf("  %-10s %7.3f s\nwrote %saligned.png, mask.png, overlay.png, seeds.png, x.npy\n",
+              "total", total, dir.c_str());
 }
 
 }  // namespace
@@ -60,7 +68,8 @@ void AddPhotoCommand(CLI::App& app) {
       "photo",
       "Photo -> network input X: face landmarks, alignment to the bust, hair mask, orientation "
       "maps. Writes DIR/aligned.png (model-space S x S), mask.png, overlay.png (directions over "
-      "the hair; green = detected landmarks, red = bust landmarks) and x.npy [4,S,S] float32");
+      "the hair; green = detected landmarks, red = bust landmarks), seeds.png (automatic mask's "
+      "GrabCut seeds: black background, white hair, greys probable) and x.npy [4,S,S] float32");
   cmd->add_option("photo", args->photo, "Portrait photo (JPEG, PNG, ...)")->required();
   cmd->add_option("-o,--output", args->output, "Output folder")->required();
   cmd->add_option("--preset", args->options.preset, "Size preset: paper (1024), cpu (512), tiny")

@@ -9,6 +9,7 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/io/png.h"
+#include "hairgan/orient/orientation.h"
 #include "hairgan/photo/face.h"
 
 namespace hairgan {
@@ -42,6 +43,9 @@ void HairMaskOptions::Check() const {
   CheckArgument(crown_fraction > 0 && crown_fraction < 1, "mask crown_fraction must be in (0, 1)");
   CheckArgument(crown_erode_m >= 0 && hair_band_m >= 0, "mask crown_erode_m, hair_band_m ≥ 0");
   CheckArgument(max_hair_reach_m > hair_band_m, "mask max_hair_reach_m must exceed hair_band_m");
+  CheckArgument(texture_ratio >= 0 && texture_ratio < 1, "mask texture_ratio must be in [0, 1)");
+  CheckArgument(texture_radius_m > 0 && face_margin_m >= 0,
+                "mask texture_radius_m must be > 0 and face_margin_m ≥ 0");
   CheckArgument(max_hole_fraction >= 0 && max_hole_fraction <= 1,
                 "mask max_hole_fraction must be in [0, 1]");
 }
@@ -156,6 +160,38 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
   cv::grabCut(bgr8, cut, cv::Rect(), bgd_model, fgd_model, options.grabcut_iterations,
               cv::GC_INIT_WITH_MASK);
   cv::Mat hair = (cut == cv::GC_FGD) | (cut == cv::GC_PR_FGD);
+
+  // Gabor cue: next to the face and above the eyes, drop "hair" that lacks the strand texture of
+  // the crown (bare forehead and temples, whose colour is often close to blond or light brown
+  // hair).
+  if (options.texture_ratio > 0) {
+    Image small_image(w, w, 3);
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w * 3; ++u)
+        small_image.pixels[static_cast<size_t>(v) * w * 3 + u] = small_rgb.ptr<float>(v)[u];
+    OrientOptions texture_options;
+    texture_options.iterations = 1;
+    const OrientationField field = EstimateOrientation(texture_options, small_image);
+    cv::Mat texture(w, w, CV_32F, const_cast<float*>(field.confidence.data()));
+    const int r = std::max(1, static_cast<int>(std::lround(px(options.texture_radius_m))));
+    cv::Mat local;
+    cv::blur(texture, local, cv::Size(2 * r + 1, 2 * r + 1));
+    std::vector<float> crown_values;
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u)
+        if (labels.at<uint8_t>(v, u) == cv::GC_FGD) crown_values.push_back(local.at<float>(v, u));
+    std::nth_element(crown_values.begin(), crown_values.begin() + crown_values.size() / 2,
+                     crown_values.end());
+    const float reference = crown_values[crown_values.size() / 2];
+    cv::Mat near_face;
+    cv::dilate(face, near_face, Disk(px(options.face_margin_m)));
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u)
+        if (near_face.at<uint8_t>(v, u) && hair.at<uint8_t>(v, u) && height.at<double>(v, u) > 0 &&
+            height.at<double>(v, u) < crown_h &&
+            local.at<float>(v, u) < options.texture_ratio * reference)
+          hair.at<uint8_t>(v, u) = 0;
+  }
 
   // Components touching the definite hair.
   cv::Mat components;

@@ -15,12 +15,13 @@
 //   probable hair        the head silhouette above the eyes, grown by `hair_band_m`, and its
 //                        continuation down the sides to the chin (the face excluded);
 //   probable background  everything else (body, background, below the shoulders).
-// After `grabcut_iterations` iterations, the hair is the union of the (probable) foreground
-// components that touch the definite hair, holes smaller than `max_hole_fraction` of the hair area
-// are filled, the face stays excluded, and the mask is brought back to full size through a
-// smoothed up-sampling (bilinear of the blurred low-resolution mask, threshold ½).
-// Fails (the mask is then wrong, not an error) on bald heads (the crown seed is not hair), hair
-// of the background's colour, and headwear; `mask_path` (PhotoOptions) overrides it.
+// After `grabcut_iterations` iterations, the Gabor texture cue removes untextured "hair" next to
+// the face above the eyes (bare forehead, temples; see texture_ratio); then the hair is the union
+// of the (probable) foreground components that touch the definite hair, holes smaller than
+// `max_hole_fraction` of the hair area are filled, the face stays excluded, and the mask is brought
+// back to full size through a smoothed up-sampling (bilinear of the blurred low-resolution mask,
+// threshold ½). Fails (the mask is then wrong, not an error) on bald heads (the crown seed is not
+// hair), hair of the background's colour, and headwear; `mask_path` (PhotoOptions) overrides it.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,12 +37,19 @@ struct HairMaskOptions {
   int work_size = 256;           // GrabCut resolution, pixels (64 .. 1024)
   int grabcut_iterations = 4;    // 1 .. 20
   double face_shrink = 0.06;     // face hull shrunk by this fraction of its size, [0, 0.5]
-  double brow_drop = 0.35;       // brows moved this fraction towards the eyes, [0, 1]
+  double brow_drop = 0.2;        // brows moved this fraction towards the eyes, [0, 1]
   double crown_fraction = 0.55;  // definite hair above brows + this × (head top − brows), (0, 1)
   double crown_erode_m = 0.01;   // m, ≥ 0
   double hair_band_m = 0.04;     // m, probable hair beyond the head silhouette, ≥ 0
-  double max_hair_reach_m = 0.14;   // m, definite background beyond this from the head, > band
-  double max_hole_fraction = 0.02;  // holes filled up to this fraction of the hair area, [0, 1]
+  double max_hair_reach_m = 0.14;  // m, definite background beyond this from the head, > band
+  double max_hole_fraction = 0.02;
+  // Gabor texture cue: within face_margin_m of the face, above the eye line and below the crown,
+  // hair pixels whose orientation confidence (1 iteration, averaged over texture_radius_m) is under
+  // texture_ratio × its median over the crown seed are dropped; 0 = off. [0, 1).
+  double texture_ratio = 0.4;
+  double texture_radius_m = 0.01;  // m, > 0
+  double face_margin_m =
+      0.03;  // m, ≥ 0  // holes filled up to this fraction of the hair area, [0, 1]
 
   void Check() const;  // throws InvalidArgument naming the field
 };

@@ -184,6 +184,30 @@ TEST(DetectFace, TooSmallPhotoGivesSizes) {
   EXPECT_NE(face_message.find("no face found in " + tiny_face), std::string::npos) << face_message;
 }
 
+// Real photo, known transformations: rolling the picture by 12° (counter-clockwise as displayed)
+// rolls the fitted head by +12° about z (Pose convention, +z towards the camera), mirroring it
+// negates the roll and the yaw.
+TEST(AlignToBust, AstronautRolledAndMirrored) {
+  const cv::Mat original = cv::imread(kAstronaut);
+  cv::Mat rolled, mirrored;
+  cv::warpAffine(original, rolled, cv::getRotationMatrix2D(cv::Point2f(256, 200), 12, 1.0),
+                 original.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  cv::flip(original, mirrored, 1);
+  const std::string rolled_path = TempPath("rolled.png"), mirrored_path = TempPath("mirrored.png");
+  cv::imwrite(rolled_path, rolled);
+  cv::imwrite(mirrored_path, mirrored);
+  auto fit = [](const std::string& path) {
+    const FaceDetection face = DetectFace({}, ReadPhoto(path), path);
+    return AlignToBust({}, face.landmarks, TestBust(), 512);
+  };
+  const Alignment a = fit(kAstronaut), r = fit(rolled_path), m = fit(mirrored_path);
+  EXPECT_NEAR(r.pose.angle_z_deg - a.pose.angle_z_deg, 12.0, 2.0);
+  EXPECT_NEAR(r.pose.angle_x_deg, a.pose.angle_x_deg, 2.0);
+  EXPECT_NEAR(m.pose.angle_z_deg, -a.pose.angle_z_deg, 1.5);
+  EXPECT_NEAR(m.pose.angle_y_deg, -a.pose.angle_y_deg, 1.5);
+  EXPECT_NEAR(m.scale, a.scale, 0.02 * a.scale);
+}
+
 TEST(PhotoToMaps, AstronautAlignedOntoTheBust) {
   const PhotoResult& r = Astronaut();
   const int s = 512;
@@ -213,7 +237,7 @@ TEST(PhotoToMaps, AstronautAlignedOntoTheBust) {
   EXPECT_FALSE(r.alignment.clamped);
   EXPECT_LT(std::abs(r.alignment.pose.angle_y_deg), 30);
   // Timings of all stages are reported.
-  ASSERT_EQ(r.timings.size(), 10u);
+  ASSERT_EQ(r.timings.size(), 11u);
   EXPECT_EQ(r.timings.front().first, "read");
   EXPECT_EQ(r.timings.back().first, "encode");
 }

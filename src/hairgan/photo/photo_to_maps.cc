@@ -76,6 +76,7 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   const OrientationField field = EstimateOrientation(options.orient, r.aligned, r.mask);
   timer.Done("orient");
   const DirectionField prior = GrowthPrior(options.prior, r.posed_bust, s);
+  timer.Done("prior");
   const DirectionField directed = ResolveAmbiguity(field, prior);
   r.directions = DiffuseDirections(options.diffuse, directed, r.mask);
   timer.Done("directions");

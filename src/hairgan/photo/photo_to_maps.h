@@ -62,7 +62,7 @@ struct PhotoResult {
   int photo_width = 0, photo_height = 0;
   // Seconds per stage, in pipeline order: read, models (the one-off dlib model load, 0 once
   // cached in the process), detect, align, warp, depth, mask, orient,
-  // directions (ambiguity + diffusion), encode.
+  // prior (growth prior field), directions (ambiguity + diffusion), encode.
   std::vector<std::pair<std::string, double>> timings;
 };
 

@@ -72,6 +72,7 @@ void AlignOptions::Check() const {
   CheckArgument(eye_weight + nose_weight + mouth_weight + jaw_weight + brow_weight > 0,
                 "align landmark weights must not all be 0");
   CheckArgument(huber_m > 0, "align huber_m must be > 0, got " + std::to_string(huber_m));
+  CheckArgument(pitch_prior_deg >= 0, "align pitch_prior_deg must be ≥ 0");
   CheckArgument(iterations >= 1 && iterations <= 200,
                 "align iterations must be in [1, 200], got " + std::to_string(iterations));
 }
@@ -118,8 +119,16 @@ Alignment AlignToBust(const AlignOptions& options, const std::vector<Vector2d>& 
     for (int i = 0; i < n; ++i) r[i] = s_ * landmarks[i] + t_ - p[i];
     return r;
   };
-  auto cost = [&](const std::vector<Vector2d>& r) {
-    double c = 0;
+  // Pitch prior: prior·(angle_x / σ)² with prior = Σ group weights · huber², so a pitch of σ
+  // costs as much as every used landmark off by the Huber threshold.
+  double group_sum = 0;
+  for (double g : group) group_sum += g;
+  const double prior =
+      options.pitch_prior_deg > 0
+          ? group_sum * huber * huber / (options.pitch_prior_deg * options.pitch_prior_deg)
+          : 0.0;
+  auto cost = [&](const std::vector<Vector2d>& r, const Vector3d& a_) {
+    double c = prior * a_.x() * a_.x();
     for (int i = 0; i < n; ++i) c += w[i] * r[i].squaredNorm();
     return c;
   };
@@ -135,7 +144,7 @@ Alignment AlignToBust(const AlignOptions& options, const std::vector<Vector2d>& 
   std::vector<Vector2d> r = residuals(s, t, a);
   for (int it = 0; it < options.iterations; ++it) {
     reweight(r);
-    const double c0 = cost(r);
+    const double c0 = cost(r, a);
     // Jacobian of the 2n residuals w.r.t. (s, tx, ty, ax, ay, az); angles numerically.
     Eigen::MatrixXd j(2 * n, dof);
     Eigen::VectorXd e(2 * n), sw(2 * n);
@@ -158,7 +167,11 @@ Alignment AlignToBust(const AlignOptions& options, const std::vector<Vector2d>& 
     }
     const Eigen::MatrixXd jtw = j.transpose() * sw.asDiagonal();
     Eigen::MatrixXd jtj = jtw * j;
-    const Eigen::VectorXd g = jtw * e;
+    Eigen::VectorXd g = jtw * e;
+    if (options.fit_rotation && prior > 0) {
+      jtj(3, 3) += prior;
+      g(3) += prior * a.x();
+    }
     bool improved = false;
     for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
       Eigen::MatrixXd damped = jtj;
@@ -168,7 +181,7 @@ Alignment AlignToBust(const AlignOptions& options, const std::vector<Vector2d>& 
       const Vector2d t1 = t + step.segment<2>(1);
       const Vector3d a1 = options.fit_rotation ? Vector3d(a + step.tail<3>()) : a;
       const std::vector<Vector2d> r1 = residuals(s1, t1, a1);
-      if (cost(r1) < c0) {
+      if (cost(r1, a1) < c0) {
         improved = true;
         s = s1;
         t = t1;

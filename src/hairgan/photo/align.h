@@ -45,6 +45,14 @@ struct AlignOptions {
   // Huber threshold of a landmark residual, metres in model space (> 0): residuals beyond it
   // count linearly, not quadratically.
   double huber_m = 0.004;
+  // Gaussian prior σ on the pitch (angle about x, nodding), degrees (0 = none): adds
+  // P·(angle_x / σ)² to the cost, P = Σ landmark weights · huber², so a pitch of σ costs as much as
+  // every landmark off by the Huber threshold. In an orthographic fit the pitch is the weakly
+  // determined angle: it only changes vertical proportions, which differ between faces (and
+  // between a face and the bust), so without a prior such differences become spurious nods
+  // (astronaut: −11.3° without, −3.9° with σ = 10°, for a face looking straight at the camera).
+  // Roll and yaw are well determined by the eye line and the nose and have no prior.
+  double pitch_prior_deg = 10.0;
   // Fit the head rotation (false: s and t only, the bust stays unposed).
   bool fit_rotation = true;
   // Clamp the fitted angles to the ranges of the training poses (dataset/pose.h PoseOptions

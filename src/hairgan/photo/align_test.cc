@@ -38,10 +38,17 @@ std::vector<Eigen::Vector2d> FakeLandmarks(const Case& c, int size, uint64_t see
   return out;
 }
 
+// The fit itself, without the pitch prior (which biases the pitch on purpose).
+AlignOptions NoPrior() {
+  AlignOptions o;
+  o.pitch_prior_deg = 0;
+  return o;
+}
+
 TEST(AlignToBust, RecoversKnownSimilarityAndRotationExactly) {
   const int size = 512;
   const Case c{8.0, -12.0, 6.0, 1.7, -40.0, 25.0, 0.0};
-  const Alignment a = AlignToBust({}, FakeLandmarks(c, size, 1), TestBust(), size);
+  const Alignment a = AlignToBust(NoPrior(), FakeLandmarks(c, size, 1), TestBust(), size);
   EXPECT_NEAR(a.scale, c.scale, 1e-4 * c.scale);
   EXPECT_NEAR(a.translation.x(), c.tx, 0.05);
   EXPECT_NEAR(a.translation.y(), c.ty, 0.05);
@@ -68,7 +75,7 @@ TEST(AlignToBust, RecoversPosesWithOnePixelNoise) {
                  rng.Uniform(-80, 80),
                  rng.Uniform(-80, 80),
                  1.0};
-    const Alignment a = AlignToBust({}, FakeLandmarks(c, size, 100 + k), TestBust(), size);
+    const Alignment a = AlignToBust(NoPrior(), FakeLandmarks(c, size, 100 + k), TestBust(), size);
     SCOPED_TRACE(::testing::Message() << "case " << k << " angles " << c.ax << " " << c.ay << " "
                                       << c.az << " scale " << c.scale);
     EXPECT_NEAR(a.scale, c.scale, 0.01 * c.scale);
@@ -90,20 +97,37 @@ TEST(AlignToBust, RobustToOneBadLandmark) {
   const Case c{5.0, 10.0, -8.0, 1.2, 10.0, -30.0, 0.0};
   std::vector<Eigen::Vector2d> l = FakeLandmarks(c, size, 3);
   l[3] += Eigen::Vector2d(40, -25);  // a jaw point 40 px off
-  const Alignment a = AlignToBust({}, l, TestBust(), size);
+  const Alignment a = AlignToBust(NoPrior(), l, TestBust(), size);
   EXPECT_NEAR(a.scale, c.scale, 0.01 * c.scale);
   EXPECT_NEAR(a.pose.angle_x_deg, c.ax, 1.0);
   EXPECT_NEAR(a.pose.angle_y_deg, c.ay, 1.0);
   EXPECT_NEAR(a.pose.angle_z_deg, c.az, 1.0);
 }
 
+TEST(AlignToBust, PitchPriorShrinksOnlyThePitch) {
+  const int size = 512;
+  const Case c{12.0, 10.0, -7.0, 1.0, 5.0, -5.0, 0.0};
+  const Alignment a = AlignToBust({}, FakeLandmarks(c, size, 1), TestBust(), size);
+  EXPECT_EQ(AlignOptions{}.pitch_prior_deg, 10.0);
+  EXPECT_GT(a.pose.angle_x_deg, 2.0);
+  EXPECT_LT(a.pose.angle_x_deg, 11.0);
+  EXPECT_NEAR(a.pose.angle_y_deg, c.ay, 1.5);
+  EXPECT_NEAR(a.pose.angle_z_deg, c.az, 1.0);
+  // A weaker prior (larger σ) keeps more of the pitch.
+  AlignOptions weak;
+  weak.pitch_prior_deg = 40;
+  const Alignment b = AlignToBust(weak, FakeLandmarks(c, size, 1), TestBust(), size);
+  EXPECT_GT(b.pose.angle_x_deg, a.pose.angle_x_deg);
+  EXPECT_LT(b.pose.angle_x_deg, c.ax);
+}
+
 TEST(AlignToBust, ClampsToTrainingRange) {
   const int size = 512;
   const Case c{0.0, 40.0, 0.0, 1.0, 0.0, 0.0, 0.0};
-  const Alignment a = AlignToBust({}, FakeLandmarks(c, size, 1), TestBust(), size);
+  const Alignment a = AlignToBust(NoPrior(), FakeLandmarks(c, size, 1), TestBust(), size);
   EXPECT_TRUE(a.clamped);
   EXPECT_DOUBLE_EQ(a.pose.angle_y_deg, 30.0);
-  AlignOptions free;
+  AlignOptions free = NoPrior();
   free.clamp_to_training_range = false;
   EXPECT_NEAR(AlignToBust(free, FakeLandmarks(c, size, 1), TestBust(), size).pose.angle_y_deg, 40.0,
               0.05);

@@ -172,21 +172,23 @@ TEST(DetectFace, TooSmallPhotoGivesSizes) {
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("100x90"), std::string::npos) << message;
   EXPECT_NE(message.find("128x128"), std::string::npos) << message;
-  // A face smaller than min_face_side: the astronaut shrunk to 160² (face ≈ 35 px).
+  // A face smaller than min_face_side: her face box is 88 px wide.
+  FaceOptions strict;
+  strict.min_face_side = 200;
+  const std::string face_message =
+      ErrorMessage([&] { DetectFace(strict, ReadPhoto(kAstronaut), kAstronaut); });
+  EXPECT_NE(face_message.find("no face found in " + kAstronaut), std::string::npos) << face_message;
+  EXPECT_NE(face_message.find("88 pixels wide, at least 200"), std::string::npos) << face_message;
+  // The astronaut shrunk to 160² (face ≈ 28 px): dlib finds nothing, even up-sampled once.
   cv::Mat small;
   cv::resize(cv::imread(kAstronaut), small, cv::Size(160, 160), 0, 0, cv::INTER_AREA);
   const std::string tiny_face = TempPath("tiny_face.png");
   cv::imwrite(tiny_face, small);
   FaceOptions upsampled;
-  upsampled.upsample = 1;  // so the detector sees the small face at all
-  const std::string face_message =
-      ErrorMessage([&] { DetectFace(upsampled, ReadPhoto(tiny_face), tiny_face); });
-  EXPECT_NE(face_message.find("no face found in " + tiny_face), std::string::npos) << face_message;
+  upsampled.upsample = 1;
+  EXPECT_THROW(DetectFace(upsampled, ReadPhoto(tiny_face), tiny_face), FaceNotFound);
 }
 
-// Real photo, known transformations: rolling the picture by 12° (counter-clockwise as displayed)
-// rolls the fitted head by +12° about z (Pose convention, +z towards the camera), mirroring it
-// negates the roll and the yaw.
 TEST(AlignToBust, AstronautRolledAndMirrored) {
   const cv::Mat original = cv::imread(kAstronaut);
   cv::Mat rolled, mirrored;

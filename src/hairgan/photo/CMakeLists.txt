@@ -14,8 +14,8 @@ target_link_libraries(hairgan_photo
   PRIVATE ${OpenCV_LIBS} dlib::dlib)
 
 hairgan_add_test(hairgan_photo_test
-  SOURCES align_test.cc growth_prior_test.cc photo_test.cc
-  LIBS hairgan_photo ${OpenCV_LIBS})
+  SOURCES align_test.cc growth_prior_test.cc hair_mask_test.cc photo_test.cc
+  LIBS hairgan_photo hairgan_io ${OpenCV_LIBS})
 if(TARGET hairgan_photo_test)
   target_compile_definitions(hairgan_photo_test PRIVATE
     HAIRGAN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")

@@ -46,3 +46,11 @@ hairgan_command(SYNTHESIZE synthesize_command.cc synth render io)
 hairgan_command(DATASET dataset_command.cc dataset orient render io)
 hairgan_command(PREDICT predict_command.cc net orient io)
 hairgan_command(PHOTO photo_command.cc photo io)
+hairgan_command(RECONSTRUCT reconstruct_command.cc pipeline)
+
+# The error cases of `hairgan reconstruct` (exit status, message, nothing left behind).
+if(TARGET hairgan_pipeline)
+  add_test(NAME cli.ReconstructErrors
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/reconstruct_errors.sh $<TARGET_FILE:hairgan>
+                   ${CMAKE_SOURCE_DIR}/examples/astronaut.png)
+endif()

@@ -25,5 +25,6 @@ void AddSynthesizeCommand(CLI::App& app);
 void AddDatasetCommand(CLI::App& app);
 void AddPredictCommand(CLI::App& app);
 void AddPhotoCommand(CLI::App& app);
+void AddReconstructCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

@@ -56,6 +56,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_PHOTO
   hairgan::cli::AddPhotoCommand(app);
 #endif
+#if HAIRGAN_COMMAND_RECONSTRUCT
+  hairgan::cli::AddReconstructCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

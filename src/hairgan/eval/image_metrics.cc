@@ -8,8 +8,8 @@
 
 namespace hairgan {
 
-ImageMetrics CompareImages(const std::vector<uint8_t>& input_mask, const std::vector<float>& input_dx,
-                           const std::vector<float>& input_dy,
+ImageMetrics CompareImages(const std::vector<uint8_t>& input_mask,
+                           const std::vector<float>& input_dx, const std::vector<float>& input_dy,
                            const std::vector<uint8_t>& rendered_mask,
                            const std::vector<float>& rendered_dx,
                            const std::vector<float>& rendered_dy) {
@@ -29,9 +29,8 @@ ImageMetrics CompareImages(const std::vector<uint8_t>& input_mask, const std::ve
     const double na = std::hypot(input_dx[i], input_dy[i]);
     const double nb = std::hypot(rendered_dx[i], rendered_dy[i]);
     if (na < 1e-6 || nb < 1e-6) continue;
-    const double c = std::clamp((input_dx[i] * rendered_dx[i] + input_dy[i] * rendered_dy[i]) /
-                                    (na * nb),
-                                -1.0, 1.0);
+    const double c = std::clamp(
+        (input_dx[i] * rendered_dx[i] + input_dy[i] * rendered_dy[i]) / (na * nb), -1.0, 1.0);
     const double angle = std::acos(c) * 180.0 / M_PI;
     directed += angle;
     undirected += std::min(angle, 180.0 - angle);

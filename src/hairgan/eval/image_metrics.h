@@ -24,8 +24,8 @@ struct ImageMetrics {
 };
 
 // Throws InvalidArgument when the arrays' sizes differ.
-ImageMetrics CompareImages(const std::vector<uint8_t>& input_mask, const std::vector<float>& input_dx,
-                           const std::vector<float>& input_dy,
+ImageMetrics CompareImages(const std::vector<uint8_t>& input_mask,
+                           const std::vector<float>& input_dx, const std::vector<float>& input_dy,
                            const std::vector<uint8_t>& rendered_mask,
                            const std::vector<float>& rendered_dx,
                            const std::vector<float>& rendered_dy);

@@ -29,6 +29,9 @@ class StageTimer {
 
 void PhotoOptions::Check() const {
   GetPreset(preset);
+  CheckArgument(landmarks.empty() || landmarks.size() == 68,
+                "photo: landmarks must be 68 points (dlib order), got " +
+                    std::to_string(landmarks.size()));
   face.Check();
   align.Check();
   mask.Check();
@@ -48,10 +51,15 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   r.photo_width = photo.width;
   r.photo_height = photo.height;
   timer.Done("read");
-  LoadFaceModels(options.face);
-  timer.Done("models");
-  r.face = DetectFace(options.face, photo, photo_path);
-  timer.Done("detect");
+  if (options.landmarks.empty()) {
+    LoadFaceModels(options.face);
+    timer.Done("models");
+    r.face = DetectFace(options.face, photo, photo_path);
+    timer.Done("detect");
+  } else {
+    r.face.face_count = 1;
+    r.face.landmarks = options.landmarks;
+  }
   r.alignment = AlignToBust(options.align, r.face.landmarks, bust, s);
   for (const Eigen::Vector2d& q : r.face.landmarks)
     r.aligned_landmarks.push_back(r.alignment.PhotoToModel(q));

@@ -37,6 +37,10 @@ struct PhotoOptions {
   // A user hair mask PNG (> 127 = hair) replacing the automatic one: of the aligned S × S size or
   // of the original photo's size (then warped like the photo); "" = automatic.
   std::string mask_path;
+  // The 68 landmarks (dlib order, photo pixels) when the caller has them (e.g. a rendered portrait
+  // in tests, or landmarks fixed by hand): face detection is skipped and face_count is 1. Empty =
+  // detect.
+  std::vector<Eigen::Vector2d> landmarks;
   OrientOptions orient;
   DiffuseOptions diffuse;
   GrowthPriorOptions prior;

@@ -137,7 +137,7 @@ void GrowthOptions::Check() const {
                 field("points_per_strand", points_per_strand) + " must be 0 or >= 2");
 }
 
-Strand TraceStrand(const GrowthOptions& options, const OrientationField& field,
+Strand TraceStrand(const GrowthOptions& options, const GrowthField& field,
                    const RoughShape& shape, const Bust* bust, const Eigen::Vector3d& start,
                    const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal,
                    StopReason* reason) {
@@ -238,7 +238,7 @@ Strand ResampleStrand(const Strand& strand, int points) {
   return out;
 }
 
-HairModel GrowStrands(const GrowthOptions& options, const OrientationField& field,
+HairModel GrowStrands(const GrowthOptions& options, const GrowthField& field,
                       const RoughShape& shape, const Bust& bust, GrowthStats* stats) {
   options.Check();
   GrowthStats local;
@@ -387,7 +387,15 @@ HairModel GrowStrands(const GrowthOptions& options, const OrientationField& fiel
                        std::make_move_iterator(extra.end()));
   if (options.points_per_strand >= 2) {
     ParallelFor(0, static_cast<int64_t>(model.strands.size()), [&](int64_t i) {
-      model.strands[i] = ResampleStrand(model.strands[i], options.points_per_strand);
+      Strand& strand = model.strands[i];
+      strand = ResampleStrand(strand, options.points_per_strand);
+      // A resampled point lies on a chord of the traced polyline, which can cut a convex part of
+      // the bust by a fraction of a step: push such points out again (the root stays).
+      for (size_t k = 1; k < strand.size(); ++k) {
+        const Eigen::Vector3d q = strand[k].cast<double>();
+        if (bust.SignedDistance(q) < options.bust_margin)
+          strand[k] = bust.PushOutside(q, options.bust_margin).cast<float>();
+      }
     });
   }
   return model;

@@ -89,13 +89,13 @@ struct GrowthStats {
 // Traces one strand from `start` (kept as the first point) with initial direction `direction`.
 // `bust` may be null (no collision). When `root_normal` is given, the direction blends from it to
 // the field over root_blend_length. Returns at least the start point.
-Strand TraceStrand(const GrowthOptions& options, const OrientationField& field,
+Strand TraceStrand(const GrowthOptions& options, const GrowthField& field,
                    const RoughShape& shape, const Bust* bust, const Eigen::Vector3d& start,
                    const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal = nullptr,
                    StopReason* reason = nullptr);
 
 // Grows a hair model (steps 1–4 of the header comment). `stats` may be null.
-HairModel GrowStrands(const GrowthOptions& options, const OrientationField& field,
+HairModel GrowStrands(const GrowthOptions& options, const GrowthField& field,
                       const RoughShape& shape, const Bust& bust, GrowthStats* stats = nullptr);
 
 // The strand resampled to `points` (≥ 2) points evenly spaced in arc length, root and tip kept.

@@ -40,7 +40,7 @@ TEST(Growth, ConstantFieldGivesStraightStrandsOfTheExpectedLength) {
       },
       [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, -1, 0); });
   const RoughShape shape = BuildRoughShape({}, volume);
-  const OrientationField field = BuildOrientationField({}, volume, shape);
+  const GrowthField field = BuildGrowthField({}, volume, shape);
   const Eigen::Vector3d start(0.01, 1.80, 0.02);
   for (int integrator : {2, 4}) {
     GrowthOptions options;
@@ -84,7 +84,7 @@ TEST(Growth, RotatingFieldGivesCirclesOfTheExpectedRadius) {
         return Eigen::Vector3d(-(p.y() - axis_point.y()), p.x() - axis_point.x(), 0);
       });
   const RoughShape shape = BuildRoughShape({}, volume);
-  const OrientationField field = BuildOrientationField({}, volume, shape);
+  const GrowthField field = BuildGrowthField({}, volume, shape);
   for (double radius : {0.06, 0.1}) {
     GrowthOptions options;
     options.max_length = 2 * kPi * radius;  // exactly one turn
@@ -118,7 +118,7 @@ TEST(Growth, StopsOnSharpBendsAndWithoutData) {
   FieldOptions no_smoothing;
   no_smoothing.smoothing_iterations = 0;
   const RoughShape shape = BuildRoughShape({}, volume);
-  const OrientationField field = BuildOrientationField(no_smoothing, volume, shape);
+  const GrowthField field = BuildGrowthField(no_smoothing, volume, shape);
   GrowthOptions options;
   options.max_bend_degrees = 10;
   const Strand strand = TraceStrand(options, field, shape, nullptr, {0, 1.8, 0}, {0, -1, 0});

@@ -13,7 +13,7 @@ namespace hairgan {
 
 using synth_internal::Lattice;
 
-struct OrientationField::Data {
+struct GrowthField::Data {
   Lattice lattice;
   std::vector<Eigen::Vector3f> field;  // per lattice node, unit or zero
   explicit Data(const Lattice& l) : lattice(l), field(l.size(), Eigen::Vector3f::Zero()) {}
@@ -21,7 +21,7 @@ struct OrientationField::Data {
 
 namespace {
 
-Eigen::Vector3d Sample(const OrientationField::Data& data, const Eigen::Vector3d& p,
+Eigen::Vector3d Sample(const GrowthField::Data& data, const Eigen::Vector3d& p,
                        const Eigen::Vector3d* reference) {
   const Eigen::Vector3d l = data.lattice.PointToLattice(p);
   if (l.x() < 0 || l.y() < 0 || l.z() < 0 || l.x() > data.lattice.nx() - 1 ||
@@ -58,24 +58,24 @@ void FieldOptions::Check() const {
   CheckArgument(extension_band >= 0, "field: extension_band must be >= 0 m");
 }
 
-Eigen::Vector3d OrientationField::SampleField(const Eigen::Vector3d& p) const {
+Eigen::Vector3d GrowthField::SampleField(const Eigen::Vector3d& p) const {
   return Sample(*data_, p, nullptr);
 }
-Eigen::Vector3d OrientationField::SampleField(const Eigen::Vector3d& p,
+Eigen::Vector3d GrowthField::SampleField(const Eigen::Vector3d& p,
                                               const Eigen::Vector3d& reference) const {
   return Sample(*data_, p, &reference);
 }
-Eigen::Vector3f OrientationField::At(int d, int h, int w) const {
+Eigen::Vector3f GrowthField::At(int d, int h, int w) const {
   const int p = data_->lattice.pad();
   return data_->field[data_->lattice.Index(w + p, h + p, d + p)];
 }
-void OrientationField::Set(int d, int h, int w, const Eigen::Vector3f& v) {
+void GrowthField::Set(int d, int h, int w, const Eigen::Vector3f& v) {
   const int p = data_->lattice.pad();
   data_->field[data_->lattice.Index(w + p, h + p, d + p)] = v;
 }
-const VoxelGrid& OrientationField::grid() const { return data_->lattice.grid(); }
+const VoxelGrid& GrowthField::grid() const { return data_->lattice.grid(); }
 
-OrientationField BuildOrientationField(const FieldOptions& options, const Volume& volume,
+GrowthField BuildGrowthField(const FieldOptions& options, const Volume& volume,
                                        const RoughShape& shape) {
   options.Check();
   const RoughShape::Data& sd = shape.data();
@@ -83,7 +83,7 @@ OrientationField BuildOrientationField(const FieldOptions& options, const Volume
   CheckArgument(volume.channels == 3 && volume.depth == lat.grid().depth() &&
                     volume.height == lat.grid().height() && volume.width == lat.grid().width(),
                 "field: the volume does not match the rough shape's grid");
-  auto data = std::make_shared<OrientationField::Data>(lat);
+  auto data = std::make_shared<GrowthField::Data>(lat);
   std::vector<Eigen::Vector3f>& f = data->field;
   const int pad = lat.pad();
   const float band = static_cast<float>(options.extension_band);
@@ -175,7 +175,7 @@ OrientationField BuildOrientationField(const FieldOptions& options, const Volume
       if (v.norm() > 1e-3) f[idx] = v.normalized().cast<float>();
     });
   }
-  return OrientationField(std::move(data));
+  return GrowthField(std::move(data));
 }
 
 }  // namespace hairgan

@@ -38,7 +38,7 @@ struct FieldOptions {
   void Check() const;  // throws InvalidArgument naming the field
 };
 
-class OrientationField {
+class GrowthField {
  public:
   // Unit growth direction at p (trilinear, corners sign-aligned to the corner of largest weight),
   // or zero where there is no data (farther than extension_band outside the shape, or outside the
@@ -55,14 +55,14 @@ class OrientationField {
   const VoxelGrid& grid() const;
 
   struct Data;
-  explicit OrientationField(std::shared_ptr<Data> data) : data_(std::move(data)) {}
+  explicit GrowthField(std::shared_ptr<Data> data) : data_(std::move(data)) {}
 
  private:
   std::shared_ptr<Data> data_;
 };
 
 // Builds the field (steps 1–4 above). The volume must be the one `shape` was built from.
-OrientationField BuildOrientationField(const FieldOptions& options, const Volume& volume,
+GrowthField BuildGrowthField(const FieldOptions& options, const Volume& volume,
                                        const RoughShape& shape);
 
 }  // namespace hairgan

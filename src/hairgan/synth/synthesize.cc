@@ -15,7 +15,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 // Blends the image orientation map into the field voxels just behind the front surface.
 void WarpFieldWithImageMap(const ImageWarpOptions& options, const Maps& maps,
-                           const RoughShape& shape, OrientationField* field) {
+                           const RoughShape& shape, GrowthField* field) {
   const VoxelGrid& grid = shape.grid();
   const int layers = std::max(1, static_cast<int>(std::lround(options.depth / grid.step())));
   const int px_per_voxel = std::max(1, maps.width / grid.width());
@@ -117,7 +117,7 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   RoughShape shape = BuildRoughShape(options.rough_shape, volume);
   const double t_shape = Seconds(t0);
   t0 = std::chrono::steady_clock::now();
-  OrientationField field = BuildOrientationField(options.field, volume, shape);
+  GrowthField field = BuildGrowthField(options.field, volume, shape);
   if (maps && options.image_warp.enabled)
     WarpFieldWithImageMap(options.image_warp, *maps, shape, &field);
   const double t_field = Seconds(t0);

@@ -1,6 +1,6 @@
 // Orientation volume → strand hair model: the whole post-processing of the paper (§6.2).
 //
-//   volume Y [3, D, H, W] ──► RoughShape (rough_shape.h) ──► OrientationField (orientation_field.h)
+//   volume Y [3, D, H, W] ──► RoughShape (rough_shape.h) ──► GrowthField (orientation_field.h)
 //        ──► optional warp of the front-surface field by the image orientation map
 //        (ImageWarpOptions) ──► GrowStrands (growth.h) ──► HairModel (root first, model space,
 //        metres)

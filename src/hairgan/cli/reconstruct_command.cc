@@ -1,0 +1,102 @@
+// hairgan reconstruct: photo → 3D strand hair (pipeline/reconstruct.h), the main job.
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/cli/commands.h"
+#include "hairgan/core/errors.h"
+#include "hairgan/core/progress.h"
+#include "hairgan/pipeline/reconstruct.h"
+
+namespace hairgan::cli {
+namespace {
+
+struct ReconstructArgs {
+  std::string photo, output, bust_obj, formats = "data,hair,usda,ply";
+  bool quiet = false;
+  ReconstructOptions options;
+  OutputOptions output_options;
+};
+
+void RunReconstruct(ReconstructArgs& args) {
+  args.output_options.strand_formats.clear();
+  std::stringstream list(args.formats);
+  for (std::string f; std::getline(list, f, ',');)
+    args.output_options.strand_formats.push_back("." + f);
+  CheckArgument(!args.output_options.strand_formats.empty(), "--formats: empty list");
+  args.output_options.Check();
+  args.options.Check();
+  const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
+
+  Progress progress("reconstruct", 3, args.quiet);
+  Reconstruction r = Reconstruct(args.options, args.photo, bust);
+  progress.Advance(2);
+  const ReconstructionMetrics metrics = MeasureReconstruction(r, bust);
+  const std::vector<std::string> files =
+      WriteReconstruction(args.output_options, r, metrics, bust, args.output, &r.timings);
+  progress.Advance();
+  progress.Finish();
+
+  std::printf("%s: %d face%s found%s; model %s (preset %s)\n", args.photo.c_str(),
+              r.photo.face.face_count, r.photo.face.face_count == 1 ? "" : "s",
+              r.photo.face.face_count > 1 ? ", used the largest" : "", r.model_path.c_str(),
+              r.preset.name.c_str());
+  std::printf(
+      "hair: %zu strands, %lld points; silhouette IoU with the mask %.3f, 2D orientation "
+      "error %.1f° (undirected) / %.1f° (directed); points inside the bust %.4f %%\n",
+      r.hair.strands.size(), static_cast<long long>(r.hair.PointCount()),
+      metrics.image.silhouette_iou, metrics.image.undirected_angle_deg,
+      metrics.image.directed_angle_deg, 100 * metrics.points_inside_bust);
+  double total = 0;
+  std::printf("time per stage:");
+  for (const StageTime& t : r.timings) {
+    std::printf(" %s %.2f s;", t.stage.c_str(), t.seconds);
+    total += t.seconds;
+  }
+  std::printf(" total %.2f s\n", total);
+  std::printf("wrote %zu files in %s:\n", files.size(), args.output.c_str());
+  for (const std::string& f : files) std::printf("  %s\n", f.c_str());
+}
+
+}  // namespace
+
+void AddReconstructCommand(CLI::App& app) {
+  auto args = std::make_shared<ReconstructArgs>();
+  ReconstructOptions& o = args->options;
+  CLI::App* cmd = app.add_subcommand(
+      "reconstruct",
+      "Photo → 3D strand hair: face landmarks and alignment, hair mask, orientation maps X, the "
+      "generator's orientation volume, strands grown and deformed to follow the photo. Writes "
+      "strands (.data .hair .usda .ply), volume.npy, the maps, mask and previews, report.json.");
+  cmd->add_option("photo", args->photo, "Portrait photo (JPEG or PNG)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output folder (created; nothing is left in it on "
+                  "an error)")
+      ->required();
+  cmd->add_option("--model", o.model_path,
+                  "Generator model file (default: the shipped models/hairgan-cpu.pt, or "
+                  "$HAIRGAN_MODEL)");
+  cmd->add_option("--mask", o.photo.mask_path,
+                  "Hair mask PNG replacing the automatic one (white = hair; the size of the photo "
+                  "or of the aligned image, e.g. an edited mask.png of an earlier run)");
+  cmd->add_option("--bust", args->bust_obj,
+                  "Bust OBJ in model space (default: the procedural bust)");
+  cmd->add_option("--formats", args->formats,
+                  "Strand files to write, comma-separated: data, hair, usda, ply, obj")
+      ->capture_default_str();
+  cmd->add_option("--strands", o.synthesis.growth.strand_count, "Scalp roots to grow")
+      ->capture_default_str();
+  cmd->add_option("--points", o.synthesis.growth.points_per_strand,
+                  "Points per strand (0 = keep the integration points)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o.synthesis.growth.seed, "Random seed of the strand roots")
+      ->capture_default_str();
+  cmd->add_option("--preview-size", args->output_options.preview_size,
+                  "Pixels per view of views.png (64-2048)")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "No progress bar");
+  cmd->callback([args]() { RunReconstruct(*args); });
+}
+
+}  // namespace hairgan::cli

@@ -1,0 +1,351 @@
+#include "hairgan/pipeline/reconstruct.h"
+
+#include <torch/torch.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/core/file_util.h"
+#include "hairgan/core/npy.h"
+#include "hairgan/core/threads.h"
+#include "hairgan/io/png.h"
+#include "hairgan/io/strand_io.h"
+#include "hairgan/net/inference.h"
+#include "hairgan/orient/direction.h"
+#include "hairgan/render/contact_sheet.h"
+#include "hairgan/render/render.h"
+#include "hairgan/render/views.h"
+#if HAIRGAN_HAS_VDB
+#include "hairgan/io/volume_vdb.h"
+#endif
+
+#ifndef HAIRGAN_SOURCE_DIR
+#define HAIRGAN_SOURCE_DIR ""
+#endif
+#ifndef HAIRGAN_INSTALL_DATADIR
+#define HAIRGAN_INSTALL_DATADIR ""
+#endif
+
+namespace hairgan {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kDefaultModelName = "hairgan-cpu.pt";
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string ExecutableFolder() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  return error ? std::string() : exe.parent_path().string();
+}
+
+// A one-channel byte mask as a grey picture (white = hair).
+Image MaskImage(const std::vector<uint8_t>& mask, int size) {
+  Image image(size, size, 1);
+  for (size_t i = 0; i < mask.size(); ++i) image.pixels[i] = mask[i] ? 1.0f : 0.0f;
+  return image;
+}
+
+// One channel of X as a grey picture.
+Image MapChannel(const Maps& x, int channel) {
+  Image image(x.width, x.height, 1);
+  for (int v = 0; v < x.height; ++v)
+    for (int u = 0; u < x.width; ++u) image.at(u, v) = x.at(channel, v, u);
+  return image;
+}
+
+// `over` blended onto `base` (both RGB, same size) with weight `alpha` where mask is set.
+Image BlendInMask(const Image& base, const Image& over, const std::vector<uint8_t>& mask,
+                  float alpha) {
+  Image out = base;
+  for (int v = 0; v < base.height; ++v)
+    for (int u = 0; u < base.width; ++u) {
+      if (!mask[static_cast<size_t>(v) * base.width + u]) continue;
+      for (int c = 0; c < 3; ++c)
+        out.at(u, v, c) = (1 - alpha) * base.at(u, v, c) + alpha * over.at(u, v, c);
+    }
+  return out;
+}
+
+Image Rgb(const Image& image) {
+  if (image.channels == 3) return image;
+  Image out(image.width, image.height, 3);
+  for (int v = 0; v < image.height; ++v)
+    for (int u = 0; u < image.width; ++u)
+      for (int c = 0; c < 3; ++c) out.at(u, v, c) = image.at(u, v, std::min(c, image.channels - 1));
+  return out;
+}
+
+nlohmann::json StatsJson(const HairModel& hair) {
+  int64_t points = 0, strands = 0;
+  for (const Strand& s : hair.strands) {
+    if (s.size() < 2) continue;
+    ++strands;
+    points += static_cast<int64_t>(s.size());
+  }
+  return {{"strands", strands}, {"points", points}};
+}
+
+}  // namespace
+
+void ReconstructOptions::Check() const {
+  photo.Check();
+  synthesis.Check();
+}
+
+void OutputOptions::Check() const {
+  CheckArgument(preview_size >= 64 && preview_size <= 2048,
+                "preview size must be in 64 .. 2048, got " + std::to_string(preview_size));
+  const std::vector<std::string> known = WritableStrandExtensions();
+  for (const std::string& f : strand_formats) {
+    CheckArgument(std::find(known.begin(), known.end(), f) != known.end(),
+                  "unknown strand format '" + f + "'");
+  }
+}
+
+std::vector<std::string> DefaultModelCandidates() {
+  std::vector<std::string> out;
+  if (const char* env = std::getenv("HAIRGAN_MODEL"); env && *env) out.push_back(env);
+  const std::string exe = ExecutableFolder();
+  if (!exe.empty())
+    out.push_back((fs::path(exe).parent_path() / "models" / kDefaultModelName).string());
+  if (*HAIRGAN_SOURCE_DIR)
+    out.push_back((fs::path(HAIRGAN_SOURCE_DIR) / "models" / kDefaultModelName).string());
+  if (*HAIRGAN_INSTALL_DATADIR)
+    out.push_back(
+        (fs::path(HAIRGAN_INSTALL_DATADIR) / "hairgan" / "models" / kDefaultModelName).string());
+  return out;
+}
+
+std::string DefaultModelPath() {
+  const std::vector<std::string> candidates = DefaultModelCandidates();
+  for (const std::string& c : candidates)
+    if (fs::is_regular_file(c)) return c;
+  return candidates.empty() ? std::string("models/") + kDefaultModelName : candidates.front();
+}
+
+net::LoadedGenerator LoadModelForReconstruction(const std::string& path) {
+  if (!fs::is_regular_file(path)) {
+    throw InvalidArgument("model file not found: " + path +
+                          " (pass --model FILE, a generator written by `hairgan train`)");
+  }
+  return net::LoadGenerator(path);
+}
+
+Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResult photo,
+                                   const net::LoadedGenerator& generator, const Bust& bust) {
+  options.Check();
+  CheckArgument(photo.x.width == generator.preset.image_size && photo.x.channels == 4,
+                "maps X are " + std::to_string(photo.x.width) + "², the model (preset " +
+                    generator.preset.name + ") expects " +
+                    std::to_string(generator.preset.image_size) + "²");
+  Reconstruction r(std::move(photo));
+  r.preset = generator.preset;
+  for (const auto& [stage, seconds] : r.photo.timings) r.timings.push_back({stage, seconds});
+
+  auto start = std::chrono::steady_clock::now();
+  at::set_num_threads(ThreadCount());
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor in = torch::from_blob(const_cast<float*>(r.photo.x.data.data()),
+                                              {1, 4, r.photo.x.height, r.photo.x.width})
+                                 .clone();
+    net::Generator g = generator.generator;  // shares the module
+    r.volume = net::VolumeFromTensor(net::FastGeneratorForward(g, in));
+  }
+  r.timings.push_back({"generator", SecondsSince(start)});
+
+  start = std::chrono::steady_clock::now();
+  SynthesisResult synthesis = SynthesizeHair(options.synthesis, r.volume, r.photo.posed_bust,
+                                             &r.photo.x, "the network's output volume");
+  r.hair = std::move(synthesis.hair);
+  r.growth = synthesis.stats;
+  r.deform = synthesis.deform_stats;
+  CheckArgument(!r.hair.strands.empty(),
+                "the network's volume covers no part of the scalp: no strand could grow");
+  r.timings.push_back({"synthesis", SecondsSince(start)});
+  return r;
+}
+
+Reconstruction Reconstruct(const ReconstructOptions& options, const std::string& photo_path,
+                           const Bust& bust) {
+  options.Check();
+  const std::string model_path =
+      options.model_path.empty() ? DefaultModelPath() : options.model_path;
+  auto start = std::chrono::steady_clock::now();
+  const net::LoadedGenerator generator = LoadModelForReconstruction(model_path);
+  const double load_seconds = SecondsSince(start);
+  PhotoOptions photo_options = options.photo;
+  photo_options.preset = generator.preset.name;
+  PhotoResult photo = PhotoToMaps(photo_options, photo_path, bust);
+  photo.timings.insert(photo.timings.begin(), {"load model", load_seconds});
+  Reconstruction r = ReconstructFromMaps(options, std::move(photo), generator, bust);
+  r.photo_path = photo_path;
+  r.model_path = model_path;
+  return r;
+}
+
+ReconstructionMetrics MeasureReconstruction(const Reconstruction& r, const Bust& bust) {
+  ReconstructionMetrics m;
+  const int s = r.photo.x.width;
+  RenderOptions ro;
+  ro.size = s;
+  const RenderResult render = RenderStrands(ro, r.hair);
+  std::vector<uint8_t> rendered(static_cast<size_t>(s) * s);
+  std::vector<float> rdx(rendered.size()), rdy(rendered.size());
+  for (size_t i = 0; i < rendered.size(); ++i) {
+    rendered[i] = render.mask.pixels[i] > 0.5f;
+    rdx[i] = render.direction.pixels[2 * i];
+    rdy[i] = render.direction.pixels[2 * i + 1];
+  }
+  const DirectionField photo_dirs = DecodeMaps(r.photo.x);
+  m.image = CompareImages(r.photo.mask, photo_dirs.dx, photo_dirs.dy, rendered, rdx, rdy);
+  const Bust& turned = r.photo.posed_bust;
+  int64_t points = 0, inside = 0;
+  for (const Strand& strand : r.hair.strands) {
+    for (const Eigen::Vector3f& p : strand) {
+      ++points;
+      inside += turned.SignedDistance(p.cast<double>()) < -1e-4;  // roots sit on the scalp
+    }
+  }
+  m.points_inside_bust = points ? double(inside) / points : 0.0;
+  return m;
+}
+
+std::vector<std::string> WriteReconstruction(const OutputOptions& options, const Reconstruction& r,
+                                             const ReconstructionMetrics& metrics, const Bust& bust,
+                                             const std::string& output_dir,
+                                             std::vector<StageTime>* timings) {
+  options.Check();
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out = fs::absolute(output_dir).lexically_normal();
+  CheckArgument(!out.filename().empty(), "output folder '" + output_dir + "' has no name");
+  CheckArgument(!fs::exists(out) || fs::is_directory(out),
+                output_dir + ": exists and is not a folder");
+  CheckArgument(!fs::exists(out) || fs::is_empty(out) || fs::exists(out / "report.json"),
+                output_dir +
+                    ": exists and holds files that are not a hairgan reconstruction "
+                    "(no report.json); choose an empty or new folder");
+  MakeDirectories(out.parent_path().string());
+  const fs::path staging =
+      out.parent_path() / ("." + out.filename().string() + ".partial-" + std::to_string(getpid()));
+  fs::remove_all(staging);
+  MakeDirectories(staging.string());
+  std::vector<std::string> names;
+  try {
+    auto path = [&](const std::string& name) {
+      names.push_back(name);
+      return (staging / name).string();
+    };
+    for (const std::string& ext : options.strand_formats)
+      WriteHairModel(path("hair" + ext), r.hair);
+    WriteVolumeNpy(path("volume.npy"), r.volume, false);
+#if HAIRGAN_HAS_VDB
+    if (options.write_vdb) WriteVolumeVdb(path("volume.vdb"), r.volume);
+#endif
+    const int s = r.photo.x.width;
+    {
+      std::vector<uint8_t> bytes(r.photo.x.data.size());
+      for (size_t i = 0; i < bytes.size(); ++i)
+        bytes[i] =
+            static_cast<uint8_t>(std::lround(std::clamp(r.photo.x.data[i], 0.0f, 1.0f) * 255));
+      WriteNpy(path("x.npy"), {4, s, s}, bytes.data());
+    }
+    WritePng(path("aligned.png"), r.photo.aligned);
+    WritePng(path("mask.png"), MaskImage(r.photo.mask, s));
+    const DirectionField dirs = DecodeMaps(r.photo.x);
+    const Image orientation = DirectionColorView(dirs, r.photo.mask);
+    WritePng(path("orientation.png"), orientation);
+    WritePng(path("confidence.png"), MapChannel(r.photo.x, 2));
+    WritePng(path("depth.png"), MapChannel(r.photo.x, 3));
+    {
+      const Image aligned = Rgb(r.photo.aligned);
+      Image tint(s, s, 3);
+      for (int v = 0; v < s; ++v)
+        for (int u = 0; u < s; ++u) {
+          tint.at(u, v, 0) = 1.0f;
+          tint.at(u, v, 1) = 0.2f;
+          tint.at(u, v, 2) = 0.8f;
+        }
+      WritePng(path("overlay.png"),
+               TileImages({aligned, BlendInMask(aligned, tint, r.photo.mask, 0.45f),
+                           BlendInMask(aligned, Rgb(orientation), r.photo.mask, 0.8f)}));
+    }
+    {
+      RenderOptions ro;
+      ro.size = options.preview_size;
+      const Bust& turned = r.photo.posed_bust;
+      std::vector<Image> pictures;
+      for (const RenderResult& v :
+           RenderViews(ro, r.hair, &turned, {View::kFront, View::kLeft, View::kBack, View::kRight}))
+        pictures.push_back(v.color);
+      WritePng(path("views.png"), TileImages(pictures));
+    }
+    nlohmann::json report;
+    report["photo"] = r.photo_path;
+    report["model"] = r.model_path;
+    report["preset"] = r.preset.name;
+    report["faces_found"] = r.photo.face.face_count;
+    const Alignment& a = r.photo.alignment;
+    report["alignment"] = {
+        {"scale", a.scale},
+        {"translation_px", {a.translation.x(), a.translation.y()}},
+        {"head_rotation_deg", {a.pose.angle_x_deg, a.pose.angle_y_deg, a.pose.angle_z_deg}},
+        {"clamped", a.clamped},
+        {"landmark_rms_px", a.landmark_rms_px}};
+    report["mask_share"] = [&] {
+      int64_t n = 0;
+      for (uint8_t m : r.photo.mask) n += m != 0;
+      return double(n) / std::max<size_t>(1, r.photo.mask.size());
+    }();
+    report["strands"] = StatsJson(r.hair);
+    report["metrics"] = {{"silhouette_iou", metrics.image.silhouette_iou},
+                         {"silhouette_precision", metrics.image.precision},
+                         {"silhouette_recall", metrics.image.recall},
+                         {"orientation_error_undirected_deg", metrics.image.undirected_angle_deg},
+                         {"orientation_error_directed_deg", metrics.image.directed_angle_deg},
+                         {"points_inside_bust", metrics.points_inside_bust}};
+    nlohmann::json stages = nlohmann::json::array();
+    for (const StageTime& t : r.timings)
+      stages.push_back({{"stage", t.stage}, {"seconds", t.seconds}});
+    report["timings"] = stages;
+    const std::string text = report.dump(2) + "\n";
+    AtomicWrite(path("report.json"), [&](std::ostream& o) { o << text; });
+
+    // Move the finished folder into place: a rename when `out` does not exist (or is empty); an
+    // earlier reconstruction there is swapped out by two renames and then deleted.
+    if (fs::exists(out) && fs::is_empty(out)) fs::remove(out);
+    if (!fs::exists(out)) {
+      fs::rename(staging, out);
+    } else {
+      const fs::path old =
+          out.parent_path() / ("." + out.filename().string() + ".old-" + std::to_string(getpid()));
+      fs::remove_all(old);
+      fs::rename(out, old);
+      fs::rename(staging, out);
+      fs::remove_all(old);
+    }
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+    throw;
+  }
+  if (timings) timings->push_back({"write", SecondsSince(start)});
+  std::vector<std::string> written;
+  for (const std::string& name : names) written.push_back((out / name).string());
+  return written;
+}
+
+}  // namespace hairgan

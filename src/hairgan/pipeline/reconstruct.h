@@ -1,0 +1,116 @@
+// Photo → 3D strand hair: the main job of hairgan (paper §6, DESIGN.md §1).
+//
+//   photo ──photo/ PhotoToMaps──► aligned photo (S × S model-space image), hair mask,
+//          maps X [4, S, S], head rotation r (the bust is turned by it)
+//   X ──net/ generator (FastGeneratorForward)──► Y [3, D, H, W], in the frame of the turned bust
+//   Y, X, turned bust ──synth/ SynthesizeHair (image-orientation warp + deformation)──► strands
+//          (model space, metres, y up, root first)
+//   ──WriteReconstruction──► the output folder (see WriteReconstruction)
+//
+// The network was trained on hair and bust turned together (dataset/pose.h), so its output lives
+// in the frame of the turned bust; strands are grown from that bust's scalp and stay in that frame
+// (they match the photo when rendered with the fixed camera of DESIGN.md §2).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/core/types.h"
+#include "hairgan/eval/image_metrics.h"
+#include "hairgan/net/model_file.h"
+#include "hairgan/photo/photo_to_maps.h"
+#include "hairgan/synth/synthesize.h"
+
+namespace hairgan {
+
+struct ReconstructOptions {
+  // Photo → X. Its preset is replaced by the generator's preset.
+  PhotoOptions photo;
+  // Volume → strands.
+  SynthesisOptions synthesis;
+  // Generator model file; "" = DefaultModelPath().
+  std::string model_path;
+  // Throws InvalidArgument naming the field.
+  void Check() const;
+};
+
+// Wall-clock seconds of one stage, in the order the stages ran.
+struct StageTime {
+  std::string stage;
+  double seconds = 0;
+};
+
+struct Reconstruction {
+  explicit Reconstruction(PhotoResult photo_result) : photo(std::move(photo_result)) {}
+
+  std::string photo_path;
+  std::string model_path;
+  Preset preset;
+  PhotoResult photo;   // aligned photo, mask, X, alignment, face, turned bust (posed_bust)
+  Volume volume;       // Y [3, D, H, W], turned-bust frame
+  HairModel hair;      // the strands: model space (turned-bust frame), metres, root first
+  GrowthStats growth;  // synthesis statistics
+  DeformStats deform;
+  std::vector<StageTime> timings;
+};
+
+// Where the shipped default model is looked for, first existing wins: $HAIRGAN_MODEL; the folder
+// `models/` next to the executable's folder (build/hairgan → models/); the source tree's models/
+// (compiled in); the install prefix's share/hairgan/models/. Returns the first candidate when none
+// exists (so the error names it).
+std::string DefaultModelPath();
+std::vector<std::string> DefaultModelCandidates();
+
+// The generator of `path`; throws InvalidArgument "model file not found: PATH" when it is missing
+// (the message tells how to pass --model), else LoadGenerator's errors.
+net::LoadedGenerator LoadModelForReconstruction(const std::string& path);
+
+// The whole job. Throws the photo layer's errors (no face, unreadable image, …), the model's and
+// the synthesis' (InvalidArgument when the network predicts no hair).
+Reconstruction Reconstruct(const ReconstructOptions& options, const std::string& photo_path,
+                           const Bust& bust);
+
+// Generator + synthesis on maps already computed (`photo` from PhotoToMaps or built by a caller),
+// with a loaded generator. `timings` of `photo` are copied first.
+Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResult photo,
+                                   const net::LoadedGenerator& generator, const Bust& bust);
+
+// The reconstruction rendered with the camera of DESIGN.md §2 (front view, no bust), compared with
+// the photo's mask and directions (eval/image_metrics.h); plus the share of strand points inside
+// the turned bust (must be 0).
+struct ReconstructionMetrics {
+  ImageMetrics image;
+  double points_inside_bust = 0;  // share of strand points deeper than 0.1 mm inside
+};
+ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction, const Bust& bust);
+
+struct OutputOptions {
+  // Strand formats written as hair.<ext>: any of WritableStrandExtensions().
+  std::vector<std::string> strand_formats = {".data", ".hair", ".usda", ".ply"};
+  int preview_size = 512;  // pixels per view of views.png, 64 .. 2048
+  bool write_vdb = true;   // volume.vdb too (only in builds with OpenVDB)
+  void Check() const;
+};
+
+// Writes the folder `output_dir`: new, empty, or an earlier reconstruction (with report.json),
+// which is replaced as a whole; any other existing folder is refused (InvalidArgument). Contents:
+//   hair.data / .hair / .usda / .ply   strands (model space, metres, root first)
+//   volume.npy [3, D, H, W] float32 (+ volume.vdb)     x.npy [4, S, S] uint8 (maps × 255)
+//   aligned.png   the photo warped into the S × S model-space image
+//   mask.png      the hair mask (white = hair), editable and usable as --mask
+//   orientation.png, confidence.png, depth.png         the maps X as pictures
+//   overlay.png   [aligned photo | mask tinted over it | orientation colours over it]
+//   views.png     front, left, back and right renders of the result on the turned bust
+//   report.json   photo, model, face count, alignment, timings, metrics, strand statistics
+// Everything is written to a temporary sibling folder first and renamed into place only when
+// complete: on an error `output_dir` is left as it was and no temporary folder remains. Returns the
+// paths written (in `output_dir`).
+std::vector<std::string> WriteReconstruction(const OutputOptions& options,
+                                             const Reconstruction& reconstruction,
+                                             const ReconstructionMetrics& metrics, const Bust& bust,
+                                             const std::string& output_dir,
+                                             std::vector<StageTime>* timings = nullptr);
+
+}  // namespace hairgan

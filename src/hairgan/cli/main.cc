@@ -5,9 +5,11 @@
 
 #include "hairgan/cli/commands.h"
 #include "hairgan/core/errors.h"
+#include "hairgan/core/memory.h"
 #include "hairgan/core/threads.h"
 
 int main(int argc, char** argv) {
+  hairgan::TuneAllocatorForLargeBuffers(argv);
   CLI::App app{"hairgan: recover a 3D strand hair model from a single portrait photo (Hair-GANs)"};
   app.require_subcommand(1);
   int threads = 0;

@@ -6,6 +6,7 @@ add_library(hairgan_core
   progress.cc
   random.cc
   threads.cc
+  memory.cc
   types.cc
 )
 target_include_directories(hairgan_core PUBLIC ${HAIRGAN_SRC})

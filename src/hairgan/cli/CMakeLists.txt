@@ -54,3 +54,4 @@ if(TARGET hairgan_pipeline)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/reconstruct_errors.sh $<TARGET_FILE:hairgan>
                    ${CMAKE_SOURCE_DIR}/examples/astronaut.png)
 endif()
+hairgan_command(EVALUATE_RECONSTRUCTION evaluate_reconstruction_command.cc pipeline)

@@ -26,5 +26,6 @@ void AddDatasetCommand(CLI::App& app);
 void AddPredictCommand(CLI::App& app);
 void AddPhotoCommand(CLI::App& app);
 void AddReconstructCommand(CLI::App& app);
+void AddEvaluateReconstructionCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

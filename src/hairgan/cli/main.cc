@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_RECONSTRUCT
   hairgan::cli::AddReconstructCommand(app);
 #endif
+#if HAIRGAN_COMMAND_EVALUATE_RECONSTRUCTION
+  hairgan::cli::AddEvaluateReconstructionCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

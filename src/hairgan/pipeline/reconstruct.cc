@@ -66,19 +66,6 @@ Image MapChannel(const Maps& x, int channel) {
   return image;
 }
 
-// `over` blended onto `base` (both RGB, same size) with weight `alpha` where mask is set.
-Image BlendInMask(const Image& base, const Image& over, const std::vector<uint8_t>& mask,
-                  float alpha) {
-  Image out = base;
-  for (int v = 0; v < base.height; ++v)
-    for (int u = 0; u < base.width; ++u) {
-      if (!mask[static_cast<size_t>(v) * base.width + u]) continue;
-      for (int c = 0; c < 3; ++c)
-        out.at(u, v, c) = (1 - alpha) * base.at(u, v, c) + alpha * over.at(u, v, c);
-    }
-  return out;
-}
-
 Image Rgb(const Image& image) {
   if (image.channels == 3) return image;
   Image out(image.width, image.height, 3);
@@ -197,6 +184,28 @@ Reconstruction Reconstruct(const ReconstructOptions& options, const std::string&
   return r;
 }
 
+PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation_deg,
+                                  const Bust& bust) {
+  CheckArgument(x.channels == 4 && x.width == x.height, "sample maps must be [4, S, S]");
+  PhotoResult r(bust);
+  Pose pose;
+  pose.angle_x_deg = rotation_deg.x();
+  pose.angle_y_deg = rotation_deg.y();
+  pose.angle_z_deg = rotation_deg.z();
+  r.posed_bust = PoseBust(pose, bust);
+  r.alignment.size = x.width;
+  r.alignment.pose = pose;
+  r.x = x;
+  const size_t n = static_cast<size_t>(x.width) * x.height;
+  r.mask.assign(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    r.mask[i] = x.data[i] > 0 || x.data[n + i] > 0 || x.data[2 * n + i] > 0;
+  r.directions = DecodeMaps(x);
+  r.aligned = DirectionColorView(r.directions, r.mask);
+  r.face.face_count = 0;
+  return r;
+}
+
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& r, const Bust& bust) {
   ReconstructionMetrics m;
   const int s = r.photo.x.width;
@@ -270,19 +279,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     WritePng(path("orientation.png"), orientation);
     WritePng(path("confidence.png"), MapChannel(r.photo.x, 2));
     WritePng(path("depth.png"), MapChannel(r.photo.x, 3));
-    {
-      const Image aligned = Rgb(r.photo.aligned);
-      Image tint(s, s, 3);
-      for (int v = 0; v < s; ++v)
-        for (int u = 0; u < s; ++u) {
-          tint.at(u, v, 0) = 1.0f;
-          tint.at(u, v, 1) = 0.2f;
-          tint.at(u, v, 2) = 0.8f;
-        }
-      WritePng(path("overlay.png"),
-               TileImages({aligned, BlendInMask(aligned, tint, r.photo.mask, 0.45f),
-                           BlendInMask(aligned, Rgb(orientation), r.photo.mask, 0.8f)}));
-    }
+    WritePng(path("overlay.png"), TileImages({Rgb(r.photo.aligned), PhotoOverlay(r.photo)}));
     {
       RenderOptions ro;
       ro.size = options.preview_size;

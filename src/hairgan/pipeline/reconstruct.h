@@ -18,6 +18,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/types.h"
+#include "hairgan/dataset/pose.h"
 #include "hairgan/eval/image_metrics.h"
 #include "hairgan/net/model_file.h"
 #include "hairgan/photo/photo_to_maps.h"
@@ -86,6 +87,12 @@ struct ReconstructionMetrics {
 };
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction, const Bust& bust);
 
+// The maps of a training sample as a PhotoResult (for measuring the pipeline on synthetic data):
+// X as stored, the mask where any of X's channels 0–2 is non-zero, the bust turned by the
+// sample's pose (dataset/pose.h PoseBust), the aligned image = X's direction colours.
+PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation_deg,
+                                  const Bust& bust);
+
 struct OutputOptions {
   // Strand formats written as hair.<ext>: any of WritableStrandExtensions().
   std::vector<std::string> strand_formats = {".data", ".hair", ".usda", ".ply"};
@@ -101,7 +108,8 @@ struct OutputOptions {
 //   aligned.png   the photo warped into the S × S model-space image
 //   mask.png      the hair mask (white = hair), editable and usable as --mask
 //   orientation.png, confidence.png, depth.png         the maps X as pictures
-//   overlay.png   [aligned photo | mask tinted over it | orientation colours over it]
+//   overlay.png   [aligned photo | PhotoOverlay: mask tinted, directions, detected (green) and bust
+//                 (red) landmarks]
 //   views.png     front, left, back and right renders of the result on the turned bust
 //   report.json   photo, model, face count, alignment, timings, metrics, strand statistics
 // Everything is written to a temporary sibling folder first and renamed into place only when

@@ -41,8 +41,8 @@ void RunEvaluateReconstruction(const EvaluateReconstructionArgs& args) {
   for (const SampleRecord& record : records) {
     PhotoResult photo =
         PhotoResultFromSample(ReadSampleX(args.data, record), record.rotation_deg, bust);
-    const Reconstruction r = ReconstructFromMaps(args.options, std::move(photo), g, bust);
-    const ReconstructionMetrics m = MeasureReconstruction(r, bust);
+    const Reconstruction r = ReconstructFromMaps(args.options, std::move(photo), g);
+    const ReconstructionMetrics m = MeasureReconstruction(r);
     const VolumeMetrics v = CompareVolumes(r.volume, ReadSampleY(args.data, record));
     std::printf("%-28s %7.3f %7.3f %7.3f %9.2f %9.2f %8.3f\n", record.id.c_str(),
                 m.image.silhouette_iou, m.image.precision, m.image.recall,

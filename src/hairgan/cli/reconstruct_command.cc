@@ -32,9 +32,9 @@ void RunReconstruct(ReconstructArgs& args) {
   Progress progress("reconstruct", 3, args.quiet);
   Reconstruction r = Reconstruct(args.options, args.photo, bust);
   progress.Advance(2);
-  const ReconstructionMetrics metrics = MeasureReconstruction(r, bust);
+  const ReconstructionMetrics metrics = MeasureReconstruction(r);
   const std::vector<std::string> files =
-      WriteReconstruction(args.output_options, r, metrics, bust, args.output, &r.timings);
+      WriteReconstruction(args.output_options, r, metrics, args.output, &r.timings);
   progress.Advance();
   progress.Finish();
 

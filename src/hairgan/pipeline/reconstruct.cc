@@ -132,7 +132,7 @@ net::LoadedGenerator LoadModelForReconstruction(const std::string& path) {
 }
 
 Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResult photo,
-                                   const net::LoadedGenerator& generator, const Bust& bust) {
+                                   const net::LoadedGenerator& generator) {
   options.Check();
   CheckArgument(photo.x.width == generator.preset.image_size && photo.x.channels == 4,
                 "maps X are " + std::to_string(photo.x.width) + "², the model (preset " +
@@ -178,7 +178,7 @@ Reconstruction Reconstruct(const ReconstructOptions& options, const std::string&
   photo_options.preset = generator.preset.name;
   PhotoResult photo = PhotoToMaps(photo_options, photo_path, bust);
   photo.timings.insert(photo.timings.begin(), {"load model", load_seconds});
-  Reconstruction r = ReconstructFromMaps(options, std::move(photo), generator, bust);
+  Reconstruction r = ReconstructFromMaps(options, std::move(photo), generator);
   r.photo_path = photo_path;
   r.model_path = model_path;
   return r;
@@ -206,7 +206,7 @@ PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation
   return r;
 }
 
-ReconstructionMetrics MeasureReconstruction(const Reconstruction& r, const Bust& bust) {
+ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
   ReconstructionMetrics m;
   const int s = r.photo.x.width;
   RenderOptions ro;
@@ -234,7 +234,7 @@ ReconstructionMetrics MeasureReconstruction(const Reconstruction& r, const Bust&
 }
 
 std::vector<std::string> WriteReconstruction(const OutputOptions& options, const Reconstruction& r,
-                                             const ReconstructionMetrics& metrics, const Bust& bust,
+                                             const ReconstructionMetrics& metrics,
                                              const std::string& output_dir,
                                              std::vector<StageTime>* timings) {
   options.Check();

@@ -76,7 +76,7 @@ Reconstruction Reconstruct(const ReconstructOptions& options, const std::string&
 // Generator + synthesis on maps already computed (`photo` from PhotoToMaps or built by a caller),
 // with a loaded generator. `timings` of `photo` are copied first.
 Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResult photo,
-                                   const net::LoadedGenerator& generator, const Bust& bust);
+                                   const net::LoadedGenerator& generator);
 
 // The reconstruction rendered with the camera of DESIGN.md §2 (front view, no bust), compared with
 // the photo's mask and directions (eval/image_metrics.h); plus the share of strand points inside
@@ -85,7 +85,7 @@ struct ReconstructionMetrics {
   ImageMetrics image;
   double points_inside_bust = 0;  // share of strand points deeper than 0.1 mm inside
 };
-ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction, const Bust& bust);
+ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction);
 
 // The maps of a training sample as a PhotoResult (for measuring the pipeline on synthetic data):
 // X as stored, the mask where any of X's channels 0–2 is non-zero, the bust turned by the
@@ -117,7 +117,7 @@ struct OutputOptions {
 // paths written (in `output_dir`).
 std::vector<std::string> WriteReconstruction(const OutputOptions& options,
                                              const Reconstruction& reconstruction,
-                                             const ReconstructionMetrics& metrics, const Bust& bust,
+                                             const ReconstructionMetrics& metrics,
                                              const std::string& output_dir,
                                              std::vector<StageTime>* timings = nullptr);
 

@@ -129,7 +129,7 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
   // The portrait is the bust itself: the alignment must be (nearly) the identity at 128/512.
   EXPECT_NEAR(r.photo.alignment.scale, 0.25, 0.01);
 
-  const ReconstructionMetrics m = MeasureReconstruction(r, w.bust);
+  const ReconstructionMetrics m = MeasureReconstruction(r);
   EXPECT_EQ(m.points_inside_bust, 0.0);
   // Measured: IoU 0.48 (precision 0.50, recall 0.93: at 45 mm voxels the regrown bob is wider
   // than the automatic mask), 32° undirected. The bounds keep a margin for the tiny preset.
@@ -142,7 +142,7 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
   const fs::path out = w.dir / "out";
   std::vector<StageTime> timings = r.timings;
   const std::vector<std::string> files =
-      WriteReconstruction(OutputOptions{}, r, m, w.bust, out.string(), &timings);
+      WriteReconstruction(OutputOptions{}, r, m, out.string(), &timings);
   for (const char* name : {"hair.data", "hair.hair", "hair.usda", "hair.ply", "volume.npy", "x.npy",
                            "aligned.png", "mask.png", "orientation.png", "confidence.png",
                            "depth.png", "overlay.png", "views.png", "report.json"}) {
@@ -176,30 +176,29 @@ TEST(Reconstruct, MissingModelIsAClearError) {
 TEST(WriteReconstruction, FailureLeavesNothingBehind) {
   const World& w = GetWorld();
   const Reconstruction r = Reconstruct(TestOptions(w), w.photo_path, w.bust);
-  const ReconstructionMetrics m = MeasureReconstruction(r, w.bust);
+  const ReconstructionMetrics m = MeasureReconstruction(r);
   // An output "folder" that is a file: refused before anything is written.
   const fs::path file = w.dir / "a_file";
   std::ofstream(file) << "x";
-  EXPECT_THROW(WriteReconstruction(OutputOptions{}, r, m, w.bust, file.string()), InvalidArgument);
+  EXPECT_THROW(WriteReconstruction(OutputOptions{}, r, m, file.string()), InvalidArgument);
   // A folder of someone else's files is refused and left alone.
   const fs::path foreign = w.dir / "foreign";
   fs::create_directories(foreign);
   std::ofstream(foreign / "keep.txt") << "mine";
-  EXPECT_THROW(WriteReconstruction(OutputOptions{}, r, m, w.bust, foreign.string()),
-               InvalidArgument);
+  EXPECT_THROW(WriteReconstruction(OutputOptions{}, r, m, foreign.string()), InvalidArgument);
   EXPECT_TRUE(fs::is_regular_file(foreign / "keep.txt"));
   // A failure midway (the strand and volume files are written, then the aligned photo is not: it
   // is empty) leaves an earlier reconstruction as it was.
   const fs::path earlier = w.dir / "earlier";
-  WriteReconstruction(OutputOptions{}, r, m, w.bust, earlier.string());
+  WriteReconstruction(OutputOptions{}, r, m, earlier.string());
   const auto before = fs::last_write_time(earlier / "hair.data");
   Reconstruction broken = r;
   broken.photo.aligned = Image();
-  EXPECT_ANY_THROW(WriteReconstruction(OutputOptions{}, broken, m, w.bust, earlier.string()));
+  EXPECT_ANY_THROW(WriteReconstruction(OutputOptions{}, broken, m, earlier.string()));
   EXPECT_EQ(fs::last_write_time(earlier / "hair.data"), before);
   EXPECT_TRUE(fs::is_regular_file(earlier / "report.json"));
   // Writing again over an earlier reconstruction replaces it.
-  WriteReconstruction(OutputOptions{}, r, m, w.bust, earlier.string());
+  WriteReconstruction(OutputOptions{}, r, m, earlier.string());
   EXPECT_TRUE(fs::is_regular_file(earlier / "report.json"));
   for (const auto& entry : fs::directory_iterator(w.dir))
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();

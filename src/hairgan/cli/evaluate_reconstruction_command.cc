@@ -96,6 +96,12 @@ void AddEvaluateReconstructionCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--strands", args->options.synthesis.growth.strand_count, "Scalp roots to grow")
       ->capture_default_str();
+  cmd->add_flag(
+      "--no-image-warp", [args](int64_t) { args->options.synthesis.image_warp.enabled = false; },
+      "Do not blend the image orientation into the front of the volume's field");
+  cmd->add_flag(
+      "--no-deform", [args](int64_t) { args->options.synthesis.deform.enabled = false; },
+      "Do not bend the visible strands towards the image orientation");
   cmd->add_option("--json", args->json_path, "Also write the results as JSON to this file");
   cmd->callback([args]() { RunEvaluateReconstruction(*args); });
 }

@@ -92,6 +92,12 @@ void AddReconstructCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", o.synthesis.growth.seed, "Random seed of the strand roots")
       ->capture_default_str();
+  cmd->add_flag(
+      "--no-image-warp", [args](int64_t) { args->options.synthesis.image_warp.enabled = false; },
+      "Do not blend the image orientation into the front of the volume's field");
+  cmd->add_flag(
+      "--no-deform", [args](int64_t) { args->options.synthesis.deform.enabled = false; },
+      "Do not bend the visible strands towards the image orientation");
   cmd->add_option("--preview-size", args->output_options.preview_size,
                   "Pixels per view of views.png (64-2048)")
       ->capture_default_str();

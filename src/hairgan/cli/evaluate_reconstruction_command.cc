@@ -5,6 +5,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/synthesis_options.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/progress.h"
 #include "hairgan/dataset/samples.h"
@@ -94,14 +95,7 @@ void AddEvaluateReconstructionCommand(CLI::App& app) {
   cmd->add_option("--split", args->split, "train, val, test or all")->capture_default_str();
   cmd->add_option("--limit", args->limit, "At most this many samples (0 = all)")
       ->capture_default_str();
-  cmd->add_option("--strands", args->options.synthesis.growth.strand_count, "Scalp roots to grow")
-      ->capture_default_str();
-  cmd->add_flag(
-      "--no-image-warp", [args](int64_t) { args->options.synthesis.image_warp.enabled = false; },
-      "Do not blend the image orientation into the front of the volume's field");
-  cmd->add_flag(
-      "--no-deform", [args](int64_t) { args->options.synthesis.deform.enabled = false; },
-      "Do not bend the visible strands towards the image orientation");
+  AddSynthesisOptions(cmd, &args->options.synthesis);
   cmd->add_option("--json", args->json_path, "Also write the results as JSON to this file");
   cmd->callback([args]() { RunEvaluateReconstruction(*args); });
 }

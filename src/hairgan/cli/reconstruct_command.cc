@@ -5,6 +5,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/synthesis_options.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/progress.h"
 #include "hairgan/pipeline/reconstruct.h"
@@ -85,19 +86,12 @@ void AddReconstructCommand(CLI::App& app) {
   cmd->add_option("--formats", args->formats,
                   "Strand files to write, comma-separated: data, hair, usda, ply, obj")
       ->capture_default_str();
-  cmd->add_option("--strands", o.synthesis.growth.strand_count, "Scalp roots to grow")
-      ->capture_default_str();
+  AddSynthesisOptions(cmd, &args->options.synthesis);
   cmd->add_option("--points", o.synthesis.growth.points_per_strand,
                   "Points per strand (0 = keep the integration points)")
       ->capture_default_str();
   cmd->add_option("--seed", o.synthesis.growth.seed, "Random seed of the strand roots")
       ->capture_default_str();
-  cmd->add_flag(
-      "--no-image-warp", [args](int64_t) { args->options.synthesis.image_warp.enabled = false; },
-      "Do not blend the image orientation into the front of the volume's field");
-  cmd->add_flag(
-      "--no-deform", [args](int64_t) { args->options.synthesis.deform.enabled = false; },
-      "Do not bend the visible strands towards the image orientation");
   cmd->add_option("--preview-size", args->output_options.preview_size,
                   "Pixels per view of views.png (64-2048)")
       ->capture_default_str();

@@ -196,11 +196,7 @@ PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation
   r.alignment.size = x.width;
   r.alignment.pose = pose;
   r.x = x;
-  const size_t n = static_cast<size_t>(x.width) * x.height;
-  r.mask.assign(n, 0);
-  for (size_t i = 0; i < n; ++i)
-    r.mask[i] = x.data[i] > 0 || x.data[n + i] > 0 || x.data[2 * n + i] > 0;
-  r.directions = DecodeMaps(x);
+  r.directions = DecodeMaps(x, &r.mask);  // mask: pixels with a direction in X
   r.aligned = DirectionColorView(r.directions, r.mask);
   r.face.face_count = 0;
   return r;
@@ -219,7 +215,7 @@ ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
     rdx[i] = render.direction.pixels[2 * i];
     rdy[i] = render.direction.pixels[2 * i + 1];
   }
-  const DirectionField photo_dirs = DecodeMaps(r.photo.x);
+  const DirectionField& photo_dirs = r.photo.directions;  // what X's channels 0–1 encode
   m.image = CompareImages(r.photo.mask, photo_dirs.dx, photo_dirs.dy, rendered, rdx, rdy);
   const Bust& turned = r.photo.posed_bust;
   int64_t points = 0, inside = 0;
@@ -274,8 +270,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     }
     WritePng(path("aligned.png"), r.photo.aligned);
     WritePng(path("mask.png"), MaskImage(r.photo.mask, s));
-    const DirectionField dirs = DecodeMaps(r.photo.x);
-    const Image orientation = DirectionColorView(dirs, r.photo.mask);
+    const Image orientation = DirectionColorView(r.photo.directions, r.photo.mask);
     WritePng(path("orientation.png"), orientation);
     WritePng(path("confidence.png"), MapChannel(r.photo.x, 2));
     WritePng(path("depth.png"), MapChannel(r.photo.x, 3));

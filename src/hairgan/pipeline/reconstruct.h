@@ -88,8 +88,8 @@ struct ReconstructionMetrics {
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction);
 
 // The maps of a training sample as a PhotoResult (for measuring the pipeline on synthetic data):
-// X as stored, the mask where any of X's channels 0–2 is non-zero, the bust turned by the
-// sample's pose (dataset/pose.h PoseBust), the aligned image = X's direction colours.
+// X as stored, the mask and directions decoded from it (orient/direction.h DecodeMaps), the bust
+// turned by the sample's pose (dataset/pose.h PoseBust), the aligned image = X's direction colours.
 PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation_deg,
                                   const Bust& bust);
 

@@ -19,6 +19,7 @@ namespace {
 struct EvaluateReconstructionArgs {
   std::string model, data, split = "test", json_path;
   int limit = 20;
+  bool ground_truth = false;
   ReconstructOptions options;
 };
 
@@ -42,9 +43,12 @@ void RunEvaluateReconstruction(const EvaluateReconstructionArgs& args) {
   for (const SampleRecord& record : records) {
     PhotoResult photo =
         PhotoResultFromSample(ReadSampleX(args.data, record), record.rotation_deg, bust);
-    const Reconstruction r = ReconstructFromMaps(args.options, std::move(photo), g);
+    Volume y = ReadSampleY(args.data, record);
+    const Reconstruction r =
+        args.ground_truth ? ReconstructFromVolume(args.options, std::move(photo), y, g.preset)
+                          : ReconstructFromMaps(args.options, std::move(photo), g);
     const ReconstructionMetrics m = MeasureReconstruction(r);
-    const VolumeMetrics v = CompareVolumes(r.volume, ReadSampleY(args.data, record));
+    const VolumeMetrics v = CompareVolumes(r.volume, y);
     std::printf("%-28s %7.3f %7.3f %7.3f %9.2f %9.2f %8.3f\n", record.id.c_str(),
                 m.image.silhouette_iou, m.image.precision, m.image.recall,
                 m.image.undirected_angle_deg, m.image.directed_angle_deg, v.iou);
@@ -67,6 +71,7 @@ void RunEvaluateReconstruction(const EvaluateReconstructionArgs& args) {
               sums[2] / n, sums[3] / n, sums[4] / n, sums[5] / n);
   if (!args.json_path.empty()) {
     const nlohmann::json out = {{"model", args.model},
+                                {"volume", args.ground_truth ? "ground truth" : "generator"},
                                 {"data", args.data},
                                 {"split", args.split},
                                 {"samples", per_sample},
@@ -95,6 +100,10 @@ void AddEvaluateReconstructionCommand(CLI::App& app) {
   cmd->add_option("--split", args->split, "train, val, test or all")->capture_default_str();
   cmd->add_option("--limit", args->limit, "At most this many samples (0 = all)")
       ->capture_default_str();
+  cmd->add_flag(
+      "--ground-truth", args->ground_truth,
+      "Grow the strands from each sample's ground-truth volume Y instead of the "
+      "generator's output: measures the synthesis alone (the model still sets the preset)");
   AddSynthesisOptions(cmd, &args->options.synthesis);
   cmd->add_option("--json", args->json_path, "Also write the results as JSON to this file");
   cmd->callback([args]() { RunEvaluateReconstruction(*args); });

@@ -8,14 +8,18 @@
 
 namespace hairgan::cli {
 
-// --strands, --no-image-warp, --no-deform. `options` must outlive the parse (it lives in the
-// command's shared arguments).
+// --strands, --no-image-warp, --unsigned-roots, --no-deform. `options` must outlive the parse (it
+// lives in the command's shared arguments).
 inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_option("--strands", options->growth.strand_count, "Scalp roots to grow")
       ->capture_default_str();
   cmd->add_flag(
       "--no-image-warp", [options](int64_t) { options->image_warp.enabled = false; },
       "Do not blend the image orientation into the front of the volume's field");
+  cmd->add_flag(
+      "--unsigned-roots", [options](int64_t) { options->growth.root_sign_from_field = false; },
+      "Start each strand the way that agrees with the scalp normal instead of the volume's own "
+      "growth sign");
   cmd->add_flag(
       "--no-deform", [options](int64_t) { options->deform.enabled = false; },
       "Do not bend the visible strands towards the image orientation");

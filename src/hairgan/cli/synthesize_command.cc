@@ -182,6 +182,10 @@ void AddSynthesizeCommand(CLI::App& app) {
   cmd->add_option("--fill-fraction", o.growth.fill_fraction,
                   "Extra strands filling uncovered hair, at most this fraction of --strands")
       ->capture_default_str();
+  cmd->add_flag(
+      "--unsigned-roots", [g = &o.growth](int64_t) { g->root_sign_from_field = false; },
+      "Start each strand the way that agrees with the scalp normal instead of the volume's own "
+      "growth sign");
   cmd->add_flag("--keep-free-strands", o.growth.keep_free_strands,
                 "Keep fill strands that could not be joined to a scalp strand (their roots are not "
                 "on the scalp)");

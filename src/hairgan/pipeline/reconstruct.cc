@@ -153,17 +153,36 @@ Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResul
     r.volume = net::VolumeFromTensor(net::FastGeneratorForward(g, in));
   }
   r.timings.push_back({"generator", SecondsSince(start)});
+  SynthesizeReconstruction(options, "the network's output volume", &r);
+  return r;
+}
 
-  start = std::chrono::steady_clock::now();
-  SynthesisResult synthesis = SynthesizeHair(options.synthesis, r.volume, r.photo.posed_bust,
-                                             &r.photo.x, "the network's output volume");
+Reconstruction ReconstructFromVolume(const ReconstructOptions& options, PhotoResult photo,
+                                     Volume volume, const Preset& preset) {
+  options.Check();
+  CheckArgument(photo.x.width == preset.image_size && photo.x.channels == 4,
+                "maps X are " + std::to_string(photo.x.width) + "², preset " + preset.name +
+                    " has " + std::to_string(preset.image_size) + "²");
+  Reconstruction r(std::move(photo));
+  r.preset = preset;
+  for (const auto& [stage, seconds] : r.photo.timings) r.timings.push_back({stage, seconds});
+  r.volume = std::move(volume);
+  SynthesizeReconstruction(options, "the given volume", &r);
+  return r;
+}
+
+void SynthesizeReconstruction(const ReconstructOptions& options, const std::string& volume_name,
+                              Reconstruction* out) {
+  Reconstruction& r = *out;
+  const auto start = std::chrono::steady_clock::now();
+  SynthesisResult synthesis =
+      SynthesizeHair(options.synthesis, r.volume, r.photo.posed_bust, &r.photo.x, volume_name);
   r.hair = std::move(synthesis.hair);
   r.growth = synthesis.stats;
   r.deform = synthesis.deform_stats;
   CheckArgument(!r.hair.strands.empty(),
-                "the network's volume covers no part of the scalp: no strand could grow");
+                volume_name + " covers no part of the scalp: no strand could grow");
   r.timings.push_back({"synthesis", SecondsSince(start)});
-  return r;
 }
 
 Reconstruction Reconstruct(const ReconstructOptions& options, const std::string& photo_path,
@@ -207,7 +226,8 @@ ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
   const int s = r.photo.x.width;
   RenderOptions ro;
   ro.size = s;
-  const RenderResult render = RenderStrands(ro, r.hair);
+  ro.draw_bust = false;  // the turned bust hides the hair behind it, as in the photo (and in X)
+  const RenderResult render = RenderStrands(ro, r.hair, &r.photo.posed_bust);
   std::vector<uint8_t> rendered(static_cast<size_t>(s) * s);
   std::vector<float> rdx(rendered.size()), rdy(rendered.size());
   for (size_t i = 0; i < rendered.size(); ++i) {

@@ -78,7 +78,18 @@ Reconstruction Reconstruct(const ReconstructOptions& options, const std::string&
 Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResult photo,
                                    const net::LoadedGenerator& generator);
 
-// The reconstruction rendered with the camera of DESIGN.md §2 (front view, no bust), compared with
+// Synthesis only, on a given volume Y (e.g. a sample's ground truth, to measure the synthesis apart
+// from the network): `volume` must be a voxel grid of `preset`.
+Reconstruction ReconstructFromVolume(const ReconstructOptions& options, PhotoResult photo,
+                                     Volume volume, const Preset& preset);
+
+// The synthesis step of both: r->volume, r->photo.x and r->photo.posed_bust → r->hair, r->growth,
+// r->deform and a "synthesis" timing. `volume_name` names the volume in error messages.
+void SynthesizeReconstruction(const ReconstructOptions& options, const std::string& volume_name,
+                              Reconstruction* r);
+
+// The reconstruction rendered with the camera of DESIGN.md §2 (front view; the turned bust is not
+// drawn but hides the hair behind it, as the head does in the photo), compared with
 // the photo's mask and directions (eval/image_metrics.h); plus the share of strand points inside
 // the turned bust (must be 0).
 struct ReconstructionMetrics {

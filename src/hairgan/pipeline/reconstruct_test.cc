@@ -131,11 +131,13 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
 
   const ReconstructionMetrics m = MeasureReconstruction(r);
   EXPECT_EQ(m.points_inside_bust, 0.0);
-  // Measured: IoU 0.48 (precision 0.50, recall 0.93: at 45 mm voxels the regrown bob is wider
-  // than the automatic mask), 32° undirected. The bounds keep a margin for the tiny preset.
-  EXPECT_GT(m.image.silhouette_iou, 0.4) << "mask vs rendered reconstruction";
-  EXPECT_GT(m.image.recall, 0.85);
+  // Measured: IoU 0.57 (precision 0.66, recall 0.80: at 45 mm voxels the regrown bob is wider
+  // than the automatic mask, and the head hides some of it), 32.7° undirected, 34.5° directed. The
+  // bounds keep a margin for the tiny preset.
+  EXPECT_GT(m.image.silhouette_iou, 0.5) << "mask vs rendered reconstruction";
+  EXPECT_GT(m.image.recall, 0.7);
   EXPECT_LT(m.image.undirected_angle_deg, 38.0);
+  EXPECT_LT(m.image.directed_angle_deg, 40.0) << "strands grow the wrong way";
   for (const Strand& s : r.hair.strands)
     for (const Eigen::Vector3f& p : s) ASSERT_TRUE(ModelBox::Contains(p.cast<double>()));
 

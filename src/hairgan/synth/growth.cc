@@ -137,10 +137,9 @@ void GrowthOptions::Check() const {
                 field("points_per_strand", points_per_strand) + " must be 0 or >= 2");
 }
 
-Strand TraceStrand(const GrowthOptions& options, const GrowthField& field,
-                   const RoughShape& shape, const Bust* bust, const Eigen::Vector3d& start,
-                   const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal,
-                   StopReason* reason) {
+Strand TraceStrand(const GrowthOptions& options, const GrowthField& field, const RoughShape& shape,
+                   const Bust* bust, const Eigen::Vector3d& start, const Eigen::Vector3d& direction,
+                   const Eigen::Vector3d* root_normal, StopReason* reason) {
   StopReason why = StopReason::kMaxLength;
   const double h = StepOf(options, shape);
   const double min_cos_bend = std::cos(options.max_bend_degrees * kPi / 180);
@@ -153,12 +152,15 @@ Strand TraceStrand(const GrowthOptions& options, const GrowthField& field,
   bool no_data = false;
   // Growth direction at q, arc length s, oriented along ref.
   auto direction_at = [&](const Eigen::Vector3d& q, const Eigen::Vector3d& ref, double s) {
-    Eigen::Vector3d f = field.SampleField(q, ref);
+    const bool at_root = root_normal && s < options.root_blend_length;
+    Eigen::Vector3d f =
+        at_root && options.root_sign_from_field ? field.SampleField(q) : field.SampleField(q, ref);
     if (f.squaredNorm() == 0) {
       no_data = true;
       return ref;
     }
-    if (root_normal && s < options.root_blend_length) {
+    if (at_root && options.root_sign_from_field && f.dot(*root_normal) < -0.9) f = -f;
+    if (at_root) {
       const double t = s / options.root_blend_length, b = t * t * (3 - 2 * t);  // smoothstep
       const Eigen::Vector3d mixed = (1 - b) * *root_normal + b * f;
       if (mixed.norm() > 1e-9) f = mixed.normalized();

@@ -5,7 +5,8 @@
 //      rough shape covers the scalp (the shape is inside within 2 voxels along the scalp normal).
 //   2. Tracing: fixed-step RK2 / RK4 along the field, the field sign-aligned with the strand's
 //      current direction (so noisy signs never make a strand turn back). Over the first
-//      `root_blend_length` the direction blends smoothly from the scalp normal to the field. A
+//      `root_blend_length` the direction blends smoothly from the scalp normal to the field, whose
+//      sign there is the volume's own (root_sign_from_field: the way the hair grows). A
 //      point that comes closer than `bust_margin` to the bust is pushed out to that margin. A
 //      strand stops when it leaves the rough shape (after having entered it), reaches `max_length`,
 //      bends more than `max_bend_degrees` in one step (after the root blend), runs out of field
@@ -40,6 +41,12 @@ struct GrowthOptions {
   double min_length = 0.01;      // m, shorter strands are dropped, [0, max_length)
   double max_bend_degrees = 45;  // largest turn between consecutive segments, (0, 180]
   double root_blend_length = 0.015;  // m, normal → field blend distance at the root, ≥ 0
+  // Over the root blend, take the field's own sign (the volume's growth direction; flipped only
+  // where it points nearly straight into the scalp, f·n < −0.9) instead of the sign agreeing with
+  // the strand's direction. Without it a root whose field is tangent to the scalp (combed back,
+  // falling down the side) picks its way by the sign of a near-zero dot product and may grow up or
+  // forward.
+  bool root_sign_from_field = true;
   // A strand that has not entered the rough shape within this arc length (m, ≥ 0) stops; 0 =
   // 2.5 voxels. (Voxels inside the bust are empty, so the shape may begin a voxel above the scalp.)
   double root_entry_length = 0;
@@ -89,10 +96,9 @@ struct GrowthStats {
 // Traces one strand from `start` (kept as the first point) with initial direction `direction`.
 // `bust` may be null (no collision). When `root_normal` is given, the direction blends from it to
 // the field over root_blend_length. Returns at least the start point.
-Strand TraceStrand(const GrowthOptions& options, const GrowthField& field,
-                   const RoughShape& shape, const Bust* bust, const Eigen::Vector3d& start,
-                   const Eigen::Vector3d& direction, const Eigen::Vector3d* root_normal = nullptr,
-                   StopReason* reason = nullptr);
+Strand TraceStrand(const GrowthOptions& options, const GrowthField& field, const RoughShape& shape,
+                   const Bust* bust, const Eigen::Vector3d& start, const Eigen::Vector3d& direction,
+                   const Eigen::Vector3d* root_normal = nullptr, StopReason* reason = nullptr);
 
 // Grows a hair model (steps 1–4 of the header comment). `stats` may be null.
 HairModel GrowStrands(const GrowthOptions& options, const GrowthField& field,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "hairgan/bust/bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/synth/orientation_field.h"
 #include "hairgan/synth/rough_shape.h"
@@ -130,6 +131,43 @@ TEST(Growth, StopsOnSharpBendsAndWithoutData) {
   // Far outside the shape there is no field: the strand is only its start point.
   EXPECT_EQ(field.SampleField(Eigen::Vector3d(0.3, 1.3, 0.25)).norm(), 0.0);
   EXPECT_EQ(TraceStrand(options, field, shape, nullptr, {0.3, 1.3, 0.25}, {0, -1, 0}).size(), 1u);
+}
+
+TEST(Growth, RootsTakeTheVolumesGrowthSign) {
+  // Hair combed straight back (−z) in a shell over the scalp: at every root the field is nearly
+  // tangent, so its sign cannot come from the scalp normal. Grown with the volume's sign, every
+  // strand goes back; aligned with the normal instead, the roots in front of the crown go forward.
+  const Preset& preset = GetPreset("cpu");
+  const Bust bust = Bust::Procedural();
+  const Volume volume = MakeVolume(
+      preset,
+      [&](const Eigen::Vector3d& p) {
+        const double sd = bust.SignedDistance(p);
+        return sd > 0 && sd < 0.04 && p.y() > 1.62;
+      },
+      [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, -1); });
+  const RoughShape shape = BuildRoughShape({}, volume);
+  const GrowthField field = BuildGrowthField({}, volume, shape);
+  auto forward_share = [&](bool signed_roots) {
+    GrowthOptions options;
+    options.strand_count = 1500;
+    options.fill_fraction = 0;
+    options.root_sign_from_field = signed_roots;
+    const HairModel hair = GrowStrands(options, field, shape, bust);
+    int forward = 0, moved = 0;
+    for (const Strand& s : hair.strands) {
+      const double dz = s.back().z() - s.front().z();
+      if (std::abs(dz) < 0.01) continue;
+      ++moved;
+      forward += dz > 0;
+    }
+    EXPECT_GT(moved, 500);
+    return double(forward) / std::max(1, moved);
+  };
+  const double signed_share = forward_share(true), unsigned_share = forward_share(false);
+  // Measured: 0.1 % forward with the volume's sign, 41 % aligned with the normal.
+  EXPECT_LT(signed_share, 0.02);
+  EXPECT_GT(unsigned_share, 0.1) << "the test field must be ambiguous for the normal";
 }
 
 TEST(Growth, ResampleKeepsEndsAndSpacesEvenly) {

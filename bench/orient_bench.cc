@@ -6,6 +6,7 @@
 // argmax, confidence) on an S×S synthetic strand picture, on ThreadCount() threads.
 // BM_Filter2DBank/S/iterations: the baseline of DESIGN.md §8: 32 cv::filter2D calls of 17×17 per
 // iteration, parallel over orientations, filtering only (no argmax/confidence), for comparison.
+// BM_EstimateOrientationMasked: see below.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -44,6 +45,37 @@ void BM_EstimateOrientation(benchmark::State& state) {
   state.counters["threads"] = hairgan::ThreadCount();
 }
 
+// A portrait-like hair mask: an arc around the face, (0.14 .. 0.26)·S from (0.5, 0.42)·S, above
+// 0.55·S — about 9 % of the image, like the automatic mask of examples/astronaut.png (7 %).
+std::vector<uint8_t> HairArcMask(int size) {
+  std::vector<uint8_t> mask(static_cast<size_t>(size) * size, 0);
+  for (int v = 0; v < size; ++v)
+    for (int u = 0; u < size; ++u) {
+      const double r = std::hypot(u - 0.5 * size, v - 0.42 * size) / size;
+      mask[static_cast<size_t>(v) * size + u] = r > 0.14 && r < 0.26 && v < 0.55 * size;
+    }
+  return mask;
+}
+
+// BM_EstimateOrientationMasked/S/iterations/restrict: with the hair-arc mask; restrict = 0 computes
+// every tile (the baseline), 1 skips the tiles far from the mask (OrientOptions::restrict_to_mask).
+void BM_EstimateOrientationMasked(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  hairgan::OrientOptions options;
+  options.iterations = static_cast<int>(state.range(1));
+  options.restrict_to_mask = state.range(2) != 0;
+  const std::vector<float> grey = StrandPicture(size);
+  const std::vector<uint8_t> mask = HairArcMask(size);
+  for (auto _ : state) {
+    hairgan::OrientationField field = hairgan::EstimateOrientation(options, size, size, grey, mask);
+    benchmark::DoNotOptimize(field.angle.data());
+  }
+  int64_t hair = 0;
+  for (uint8_t m : mask) hair += m;
+  state.counters["mask_percent"] = 100.0 * hair / mask.size();
+  state.counters["threads"] = hairgan::ThreadCount();
+}
+
 void BM_Filter2DBank(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
   const int iterations = static_cast<int>(state.range(1));
@@ -75,6 +107,16 @@ void Sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_EstimateOrientation)->Apply(Sizes);
 BENCHMARK(BM_Filter2DBank)->Apply(Sizes);
+BENCHMARK(BM_EstimateOrientationMasked)
+    ->Args({1024, 3, 0})
+    ->Args({1024, 3, 1})
+    ->Args({512, 3, 0})
+    ->Args({512, 3, 1})
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

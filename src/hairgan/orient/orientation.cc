@@ -24,7 +24,65 @@ struct Tiling {
   int size = 0, valid = 0, tiles_x = 0, tiles_y = 0;
 };
 
-Tiling ChooseTiling(int width, int height, int kernel_size, int requested) {
+// Summed-area table of a mask, (height + 1) × (width + 1); empty for "no mask" (every pixel
+// counts as hair).
+class MaskTable {
+ public:
+  MaskTable(int width, int height, const std::vector<uint8_t>& mask)
+      : width_(width), height_(height) {
+    if (mask.empty()) return;
+    const int w1 = width + 1;
+    sat_.assign(static_cast<size_t>(w1) * (height + 1), 0);
+    for (int v = 0; v < height; ++v) {
+      int32_t row = 0;
+      for (int u = 0; u < width; ++u) {
+        row += mask[static_cast<size_t>(v) * width + u] != 0;
+        sat_[static_cast<size_t>(v + 1) * w1 + u + 1] =
+            sat_[static_cast<size_t>(v) * w1 + u + 1] + row;
+      }
+    }
+  }
+  bool empty() const { return sat_.empty(); }
+  // Whether the rectangle [u0, u1) × [v0, v1), grown by `margin` and clipped to the image, holds a
+  // mask pixel (always true without a mask).
+  bool AnyNear(int u0, int v0, int u1, int v1, int margin) const {
+    if (sat_.empty()) return true;
+    u0 = std::max(0, u0 - margin), v0 = std::max(0, v0 - margin);
+    u1 = std::min(width_, u1 + margin), v1 = std::min(height_, v1 + margin);
+    if (u0 >= u1 || v0 >= v1) return false;
+    const size_t w1 = width_ + 1;
+    return int64_t{sat_[v1 * w1 + u1]} - sat_[v0 * w1 + u1] - sat_[v1 * w1 + u0] +
+               sat_[v0 * w1 + u0] >
+           0;
+  }
+
+ private:
+  int width_, height_;
+  std::vector<int32_t> sat_;
+};
+
+// The tiles to compute (indices ty·tiles_x + tx): those whose valid rectangle comes within
+// `margin` pixels of a mask pixel; all of them without a mask.
+std::vector<int64_t> ActiveTiles(const Tiling& tiling, int width, int height, const MaskTable& mask,
+                                 int margin) {
+  std::vector<int64_t> active;
+  const int64_t tiles = int64_t{tiling.tiles_x} * tiling.tiles_y;
+  active.reserve(tiles);
+  for (int64_t t = 0; t < tiles; ++t) {
+    const int x0 = static_cast<int>(t % tiling.tiles_x) * tiling.valid;
+    const int y0 = static_cast<int>(t / tiling.tiles_x) * tiling.valid;
+    if (mask.AnyNear(x0, y0, std::min(width, x0 + tiling.valid),
+                     std::min(height, y0 + tiling.valid), margin))
+      active.push_back(t);
+  }
+  return active;
+}
+
+// Tile size: the requested one, else the DFT-friendly size (≤ 320: larger tiles leave the cache)
+// whose computed tiles (ActiveTiles with `mask`) cover the smallest padded area, or one tile over
+// the whole image when that is smaller.
+Tiling ChooseTiling(int width, int height, int kernel_size, int requested, const MaskTable& mask,
+                    int margin) {
   auto make = [&](int size) {
     Tiling t;
     t.size = size;
@@ -34,8 +92,6 @@ Tiling ChooseTiling(int width, int height, int kernel_size, int requested) {
     return t;
   };
   if (requested > 0) return make(requested);
-  // Smallest padded area among DFT-friendly sizes up to 320 (larger tiles leave the cache), or one
-  // tile covering the whole image when that is smaller.
   Tiling best;
   int64_t best_area = -1;
   const int largest =
@@ -43,7 +99,10 @@ Tiling ChooseTiling(int width, int height, int kernel_size, int requested) {
   for (int size = 2 * kernel_size; size <= std::min(320, largest); ++size) {
     if (cv::getOptimalDFTSize(size) != size) continue;
     const Tiling t = make(size);
-    const int64_t area = int64_t{t.tiles_x} * t.tiles_y * size * size;
+    const int64_t computed =
+        mask.empty() ? int64_t{t.tiles_x} * t.tiles_y
+                     : static_cast<int64_t>(ActiveTiles(t, width, height, mask, margin).size());
+    const int64_t area = computed * size * size;
     if (best_area < 0 || area < best_area) {
       best = t;
       best_area = area;
@@ -140,15 +199,17 @@ std::shared_ptr<const FilterBank> CachedBank(const OrientOptions& options, int s
   auto bank = std::make_shared<const FilterBank>(ComputeBank(options, size));
   std::lock_guard<std::mutex> lock(mutex);
   cache.emplace_front(key, bank);
-  if (cache.size() > 4) cache.pop_back();
+  if (cache.size() > 8) cache.pop_back();
   return bank;
 }
 
 // One estimation pass on `input` (CV_32F, height × width): per pixel the (refined) argmax angle and
 // the un-normalised V.
+// Only the tiles listed in `active` (indices ty·tiles_x + tx) are computed; the others keep their
+// angle and variance values.
 void OrientationPass(const OrientOptions& options, const Tiling& tiling, const FilterBank& bank,
-                     const cv::Mat& input, std::vector<float>& angle,
-                     std::vector<float>& variance) {
+                     const std::vector<int64_t>& active, const cv::Mat& input,
+                     std::vector<float>& angle, std::vector<float>& variance) {
   const int n = options.orientations;
   const int k = options.kernel_size;
   const int half = k / 2;
@@ -159,7 +220,7 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
                      cv::BORDER_REFLECT_101);
   const double bin = kPi / n;
   // Round-robin over tiles per worker, so that each worker reuses its buffers (no page faults).
-  const int64_t tiles = int64_t{tiling.tiles_x} * tiling.tiles_y;
+  const int64_t tiles = static_cast<int64_t>(active.size());
   const int64_t workers = std::min<int64_t>(ThreadCount(), tiles);
   ParallelFor(0, workers, [&](int64_t worker) {
     cv::Mat tile, tile_spectrum, product;
@@ -170,7 +231,8 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
     std::vector<const float*> rows(n), basis_rows(r);
     std::vector<float> best_value(tiling.valid), sum(tiling.valid);
     std::vector<int> best_index(tiling.valid);
-    for (int64_t t = worker; t < tiles; t += workers) {
+    for (int64_t a = worker; a < tiles; a += workers) {
+      const int64_t t = active[a];
       const int x0 = static_cast<int>(t % tiling.tiles_x) * tiling.valid;
       const int y0 = static_cast<int>(t / tiling.tiles_x) * tiling.valid;
       const int valid_w = std::min(tiling.valid, width - x0);
@@ -357,8 +419,14 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
                    cv::BORDER_REFLECT_101);
   cv::Mat input = fine - coarse;
 
-  const Tiling tiling = ChooseTiling(width, height, k, options.tile_size);
+  // Pass k's response at a pixel depends on pass k−1 within ⌊k/2⌋ pixels: tiles farther than
+  // iterations·⌊k/2⌋ from the mask cannot change the result inside it.
+  static const std::vector<uint8_t> kNoMask;
+  const MaskTable table(width, height, options.restrict_to_mask ? mask : kNoMask);
+  const int margin = options.iterations * (k / 2);
+  const Tiling tiling = ChooseTiling(width, height, k, options.tile_size, table, margin);
   const std::shared_ptr<const FilterBank> bank = CachedBank(options, tiling.size);
+  const std::vector<int64_t> active = ActiveTiles(tiling, width, height, table, margin);
 
   OrientationField field;
   field.width = width;
@@ -368,7 +436,7 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
   std::vector<float> variance(pixels);
   OrientationField best = field;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    OrientationPass(options, tiling, *bank, input, field.angle, variance);
+    OrientationPass(options, tiling, *bank, active, input, field.angle, variance);
     const float reference = VarianceQuantile(variance, mask, options.normalize_quantile);
     const float scale = reference > 0 ? 1.0f / reference : 0.0f;
     const float low = static_cast<float>(options.confidence_low);

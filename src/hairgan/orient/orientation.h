@@ -24,7 +24,13 @@
 //        iterations: mean error 9.2° at 20 angles, against 0.35° with kVariance and 0.65° after 1
 //        iteration). The result is θ*, C of the LAST iteration, or per pixel of the iteration with
 //        the highest C when keep_best_iteration.
-//   4. confidence is set to 0 outside the mask (when a mask is given); angles are kept everywhere.
+//   4. confidence is set to 0 outside the mask (when a mask is given); angles are kept everywhere
+//      they were computed (see restrict_to_mask).
+// With a mask and restrict_to_mask (the default), FFT tiles whose pixels are all farther than
+// iterations·⌊kernel_size/2⌋ pixels from the mask are skipped: angle and confidence there are 0.
+// Inside the mask the result is the same as without skipping (pass k's response at a pixel
+// depends on pass k−1 only within ⌊kernel_size/2⌋ pixels), and a photo's hair covers a fraction of
+// the image (measured on examples/astronaut.png at 1024²: see bench/orient_bench.cc).
 //
 // Angle convention (used everywhere in orient/): θ ∈ [0, π) is an UNDIRECTED line orientation whose
 // direction vector is (cos θ, sin θ) in model-space image axes, x right and **y up** (image rows go
@@ -42,10 +48,11 @@
 // error about 6·10⁻⁴, independent of N (so N = 180 costs hardly more than N = 32).
 // Filtering is correlation (like cv::filter2D) with mirrored borders, computed by overlap-save FFT
 // convolution on tiles of T × T pixels (T chosen to minimise the padded area, at most 320, or
-// tile_size): each tile is transformed once (OpenCV's real DFT), multiplied by the N cached kernel
-// spectra and transformed back; the argmax and V of the tile's valid part are computed while its N
-// responses are still in cache. Tiles run in parallel (core ParallelFor, --threads). Kernel spectra
-// are cached process-wide per (options, T), at most 4 sets.
+// tile_size; with a mask, the size whose computed tiles cover the least area): each tile is
+// transformed once (OpenCV's real DFT), multiplied by the N cached kernel spectra and transformed
+// back; the argmax and V of the tile's valid part are computed while its N responses are still in
+// cache. Tiles run in parallel (core ParallelFor, --threads). Kernel spectra are cached
+// process-wide per (options, T), at most 8 sets.
 //
 // Sub-bin refinement (refine_peak, on by default; an addition to the authors' method): a parabola
 // through the raw responses of bins m−1, m, m+1 (circular) moves θ* by at most half a bin; it
@@ -100,6 +107,8 @@ struct OrientOptions {
   double basis_tolerance = 1e-7;
   // FFT tile size in pixels (0 = automatic; else ≥ 2·kernel_size, ≤ 4096).
   int tile_size = 0;
+  // With a mask, skip the tiles far from it (see the header comment).
+  bool restrict_to_mask = true;
 
   // Throws InvalidArgument naming the field when a value is out of range.
   void Check() const;

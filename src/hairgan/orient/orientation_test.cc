@@ -202,6 +202,40 @@ TEST(Orientation, TilingAndLowRankBasisAgreeWithTheExactSingleTileBank) {
   }
 }
 
+// Skipping the tiles far from a small mask must not change the result inside it.
+TEST(Orientation, RestrictingToTheMaskKeepsTheResultInsideIt) {
+  Rng rng(5);
+  const int size = 400;
+  const testing_images::StrandImage strands = testing_images::ConcentricStrands(size, rng);
+  std::vector<uint8_t> disc(strands.grey.size(), 0);
+  int inside = 0;
+  for (int v = 0; v < size; ++v)
+    for (int u = 0; u < size; ++u)
+      if (std::hypot(u - 100.0, v - 90.0) < 40) disc[v * size + u] = 1, ++inside;
+  OrientOptions all;
+  all.tile_size = 64;  // 48 valid pixels per tile: 9 × 9 tiles, most of them far from the disc
+  all.restrict_to_mask = false;
+  OrientOptions restricted = all;
+  restricted.restrict_to_mask = true;
+  const OrientationField a = EstimateOrientation(all, size, size, strands.grey, disc);
+  const OrientationField b = EstimateOrientation(restricted, size, size, strands.grey, disc);
+  double worst_confidence = 0;
+  int differ = 0;
+  for (size_t i = 0; i < disc.size(); ++i) {
+    if (!disc[i]) continue;
+    worst_confidence =
+        std::max(worst_confidence, double(std::fabs(a.confidence[i] - b.confidence[i])));
+    differ += UndirectedAngleDifference(a.angle[i], b.angle[i]) > 0.2 * kDeg;
+  }
+  EXPECT_LT(worst_confidence, 1e-4);
+  EXPECT_LE(differ, inside / 200);
+  // Far from the disc nothing was computed (the full run found the strands there).
+  const size_t far = static_cast<size_t>(330) * size + 330;
+  EXPECT_NE(a.angle[far], 0.0f);
+  EXPECT_EQ(b.angle[far], 0.0f);
+  EXPECT_EQ(b.confidence[far], 0.0f);
+}
+
 TEST(Orientation, MoreOrientationsWork) {
   OrientOptions options;
   options.orientations = 180;

@@ -229,8 +229,7 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
     std::vector<cv::Mat> responses(r);
     std::vector<float> combined(direct ? 0 : static_cast<size_t>(n) * tiling.valid);
     std::vector<const float*> rows(n), basis_rows(r);
-    std::vector<float> best_value(tiling.valid), sum(tiling.valid);
-    std::vector<int> best_index(tiling.valid);
+    std::vector<float> best_value(tiling.valid), sum(tiling.valid), best_index(tiling.valid);
     for (int64_t a = worker; a < tiles; a += workers) {
       const int64_t t = active[a];
       const int x0 = static_cast<int>(t % tiling.tiles_x) * tiling.valid;
@@ -264,31 +263,39 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
         }
         // Row-wise (vectorisable over u): argmax, then V² = Σ_i d(i, best)·(max(F_i, 0) − F_max)²
         // with the bin distance d = min(|i − best|, n − |i − best|)·π/n.
+        // Branch-free float loops over restrict pointers, so that the compiler vectorises them
+        // (the bin index is kept as a float: exact for n ≤ 1024).
+        float* __restrict bv = best_value.data();
+        float* __restrict bi = best_index.data();
+        float* __restrict acc = sum.data();
         for (int u = 0; u < valid_w; ++u) {
-          best_value[u] = rows[0][u];
-          best_index[u] = 0;
+          bv[u] = rows[0][u];
+          bi[u] = 0.0f;
         }
         for (int i = 1; i < n; ++i) {
-          const float* f = rows[i];
+          const float* __restrict f = rows[i];
+          const float fi = static_cast<float>(i);
           for (int u = 0; u < valid_w; ++u) {
-            const bool larger = f[u] > best_value[u];
-            best_value[u] = larger ? f[u] : best_value[u];
-            best_index[u] = larger ? i : best_index[u];
+            const bool larger = f[u] > bv[u];
+            bv[u] = larger ? f[u] : bv[u];
+            bi[u] = larger ? fi : bi[u];
           }
         }
-        for (int u = 0; u < valid_w; ++u) sum[u] = 0.0f;
+        for (int u = 0; u < valid_w; ++u) acc[u] = 0.0f;
+        const float nf = static_cast<float>(n);
         for (int i = 0; i < n; ++i) {
-          const float* f = rows[i];
+          const float* __restrict f = rows[i];
+          const float fi = static_cast<float>(i);
           for (int u = 0; u < valid_w; ++u) {
-            const int d = std::abs(i - best_index[u]);
-            const float distance = static_cast<float>(std::min(d, n - d));
-            const float diff = std::max(f[u], 0.0f) - std::max(best_value[u], 0.0f);
-            sum[u] += distance * diff * diff;
+            const float d = std::fabs(fi - bi[u]);
+            const float distance = std::min(d, nf - d);
+            const float diff = std::max(f[u], 0.0f) - std::max(bv[u], 0.0f);
+            acc[u] += distance * diff * diff;
           }
         }
         const float bin_f = static_cast<float>(bin);
         for (int u = 0; u < valid_w; ++u) {
-          const int best = best_index[u];
+          const int best = static_cast<int>(bi[u]);
           double theta = best * bin;
           if (options.refine_peak) {
             const double left = rows[best == 0 ? n - 1 : best - 1][u];

@@ -23,10 +23,8 @@ struct FamilyBound {
 // of about 30 %: a volume cannot tell where inside a voxel a strand ran, so straight families stay
 // within about half a voxel; curls below the voxel size are lost (the synthesised strands follow
 // the curl's axis), which adds about the curl radius.
-// KNOWN FAILURE against the 0.9 IoU goal: the bob (measured 0.766 with the real bust). Its few
-// face-framing strands are sparse in front view; the dataset voxeliser's closing (17 mm) fills the
-// gaps between them, and synthesis fills that closed volume densely, so the re-synthesised
-// silhouette is wider than the original strands'. Its bound is set just below the measurement.
+// Measured IoU per family: 0.915 very short crop, 0.936 short layered, 0.948 bob, 0.948 shoulder
+// length, 0.915 long straight, 0.917 long wavy, 0.948 loose curls, 0.938 tight curls.
 class RoundTrip : public ::testing::TestWithParam<FamilyBound> {};
 
 TEST_P(RoundTrip, ProceduralHairstyle) {
@@ -68,7 +66,7 @@ TEST_P(RoundTrip, ProceduralHairstyle) {
 INSTANTIATE_TEST_SUITE_P(Families, RoundTrip,
                          ::testing::Values(FamilyBound{Family::kVeryShortCrop, 0.008},
                                            FamilyBound{Family::kShortLayered, 0.008},
-                                           FamilyBound{Family::kBob, 0.008, 0.75},
+                                           FamilyBound{Family::kBob, 0.008},
                                            FamilyBound{Family::kShoulderLength, 0.008},
                                            FamilyBound{Family::kLongStraight, 0.008},
                                            FamilyBound{Family::kLongWavy, 0.008},

@@ -1,6 +1,7 @@
 // Generator forward timing on CPU: plain libtorch module vs FastGeneratorForward, same threads,
 // same weights, same input, in one run. Prints medians over --repeats runs, GFLOP (2 × MACs,
-// analytic) and GFLOP/s, for the 2D part (trunk + heads + ϖ) and the 3D part (refinement).
+// analytic) and GFLOP/s, for the 2D part (trunk + heads + ϖ) and the 3D part (refinement); and
+// FastGeneratorForward with the 2D part in bfloat16 (FastForwardOptions::bfloat16).
 //
 //   hairgan_net_bench [--preset paper] [--repeats 3] [--threads 0] [--peak 240]
 #include <algorithm>
@@ -58,8 +59,10 @@ int main(int argc, char** argv) {
   net::Generator g(preset);
   g->eval();
   const torch::Tensor x = torch::rand({1, 4, preset.image_size, preset.image_size});
-  std::vector<double> plain_2d, plain_3d, fast_2d, fast_3d;
-  torch::Tensor plain_out, fast_out;
+  std::vector<double> plain_2d, plain_3d, fast_2d, fast_3d, bf16_2d, bf16_3d;
+  torch::Tensor plain_out, fast_out, bf16_out;
+  net::FastForwardOptions bf16_options;
+  bf16_options.bfloat16 = true;
   for (int r = 0; r <= repeats; ++r) {  // r = 0 is a warm-up
     {
       torch::NoGradGuard no_grad;
@@ -77,6 +80,14 @@ int main(int argc, char** argv) {
       fast_out = net::FastGeneratorRefine(g, v);
       double t2 = Now();
       if (r) fast_2d.push_back(t1 - t0), fast_3d.push_back(t2 - t1);
+    }
+    {
+      double t0 = Now();
+      torch::Tensor v = net::FastGeneratorHeads(g, x, bf16_options);
+      double t1 = Now();
+      bf16_out = net::FastGeneratorRefine(g, v, bf16_options);
+      double t2 = Now();
+      if (r) bf16_2d.push_back(t1 - t0), bf16_3d.push_back(t2 - t1);
     }
     std::printf("run %d: plain %.3f + %.3f s, fast %.3f + %.3f s\n", r,
                 plain_2d.empty() ? 0 : plain_2d.back(), plain_3d.empty() ? 0 : plain_3d.back(),
@@ -98,6 +109,17 @@ int main(int argc, char** argv) {
   };
   report("plain", plain_2d, plain_3d);
   report("fast", fast_2d, fast_3d);
+  report("bf16", bf16_2d, bf16_3d);
   std::printf("max |fast − plain| = %.3g (max |plain| = %.3g)\n", diff, scale);
+  // bfloat16 against float32 (random weights, so only a rough guide; docs/net.md has the cost on
+  // the trained model): mean relative difference and the share of voxels whose occupancy
+  // (|v| > 0.5) differs.
+  const double bf16_relative =
+      (bf16_out - fast_out).abs().mean().item<double>() / fast_out.abs().mean().item<double>();
+  const torch::Tensor occ_a = fast_out.norm(2, 1) > 0.5, occ_b = bf16_out.norm(2, 1) > 0.5;
+  const double occupancy_flips = (occ_a != occ_b).to(torch::kFloat).mean().item<double>();
+  std::printf(
+      "bf16 vs float32: mean relative difference %.4f, occupancy differs on %.4f %% of voxels\n",
+      bf16_relative, 100 * occupancy_flips);
   return 0;
 }

@@ -38,11 +38,16 @@ void AddEvaluateCommand(CLI::App& app) {
       "evaluate",
       "Volume metrics of a generator on a dataset split: occupancy IoU, precision, recall, mean "
       "directed and undirected angular error (degrees) per sample and on average");
-  cmd->add_option("--model", *model, "Generator model file (model.pt from `hairgan train`)")->required();
+  cmd->add_option("--model", *model, "Generator model file (model.pt from `hairgan train`)")
+      ->required();
   cmd->add_option("--data", *data, "Dataset folder (with manifest.json)")->required();
   cmd->add_option("--split", *split, "train, val, test or all")->capture_default_str();
   cmd->add_option("--json", *json_path, "Also write the results as JSON to this file");
-  cmd->add_option("--limit", *limit, "Evaluate at most this many samples (0 = all)")->capture_default_str();
+  cmd->add_option("--limit", *limit, "Evaluate at most this many samples (0 = all)")
+      ->capture_default_str();
+  auto forward = std::make_shared<net::FastForwardOptions>();
+  cmd->add_flag("--bf16", forward->bfloat16,
+                "Run the generator's 2D part in bfloat16 (measures its accuracy cost)");
   cmd->callback([=]() {
     at::set_num_threads(ThreadCount());
     net::LoadedGenerator g = net::LoadGenerator(*model);
@@ -56,7 +61,7 @@ void AddEvaluateCommand(CLI::App& app) {
     torch::NoGradGuard no_grad;
     for (int64_t i = 0; i < n; ++i) {
       const train::Batch b = train::LoadBatch(source, {i}, 0);
-      const torch::Tensor out = net::FastGeneratorForward(g.generator, b.maps);
+      const torch::Tensor out = net::FastGeneratorForward(g.generator, b.maps, *forward);
       const Volume pred = net::VolumeFromTensor(out), truth = net::VolumeFromTensor(b.volumes);
       const VolumeMetrics m = CompareVolumes(pred, truth);
       all.push_back(m);
@@ -68,9 +73,15 @@ void AddEvaluateCommand(CLI::App& app) {
     }
     const VolumeMetrics avg = AverageMetrics(all);
     std::printf("%-28s %7.4f %9.4f %7.4f %9.2f %11.2f\n", ("mean of " + std::to_string(n)).c_str(),
-                avg.iou, avg.precision, avg.recall, avg.directed_angle_deg, avg.undirected_angle_deg);
-    nlohmann::json result = {{"model", *model}, {"data", *data}, {"split", *split},
-                             {"samples", n}, {"mean", MetricsJson(avg)}, {"per_sample", per_sample}};
+                avg.iou, avg.precision, avg.recall, avg.directed_angle_deg,
+                avg.undirected_angle_deg);
+    nlohmann::json result = {{"model", *model},
+                             {"data", *data},
+                             {"split", *split},
+                             {"precision", forward->bfloat16 ? "bfloat16" : "float32"},
+                             {"samples", n},
+                             {"mean", MetricsJson(avg)},
+                             {"per_sample", per_sample}};
     std::printf("%s\n", result["mean"].dump().c_str());
     if (!json_path->empty()) {
       AtomicWrite(*json_path, [&](std::ostream& out) { out << result.dump(1) << "\n"; });

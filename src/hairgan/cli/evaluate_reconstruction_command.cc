@@ -105,6 +105,9 @@ void AddEvaluateReconstructionCommand(CLI::App& app) {
       "Grow the strands from each sample's ground-truth volume Y instead of the "
       "generator's output: measures the synthesis alone (the model still sets the preset)");
   AddSynthesisOptions(cmd, &args->options.synthesis);
+  cmd->add_flag(
+      "--bf16", args->options.forward.bfloat16,
+      "Run the generator's 2D part in bfloat16 (about 2x faster on CPUs with AVX512-BF16)");
   cmd->add_option("--json", args->json_path, "Also write the results as JSON to this file");
   cmd->callback([args]() { RunEvaluateReconstruction(*args); });
 }

@@ -42,7 +42,8 @@ Maps ReadNetworkInput(const std::string& input, int size) {
     if (fs::exists(fs::path(input) / "Ori.png")) return ReadLabMaps(input, size);
     npy = (fs::path(input) / "x.npy").string();
     if (!fs::exists(npy)) {
-      throw InvalidArgument(input + ": no x.npy (a `hairgan orient` folder) and no Ori.png (a lab folder)");
+      throw InvalidArgument(input +
+                            ": no x.npy (a `hairgan orient` folder) and no Ori.png (a lab folder)");
     }
   }
   Maps x = ReadMapsNpy(npy);
@@ -61,18 +62,24 @@ void AddPredictCommand(CLI::App& app) {
   auto output = std::make_shared<std::string>();
   auto vdb = std::make_shared<std::string>();
   auto int8 = std::make_shared<bool>(false);
+  auto forward = std::make_shared<net::FastForwardOptions>();
   CLI::App* cmd = app.add_subcommand(
       "predict",
       "Run a generator on the maps X of one image: x.npy ([4, S, S], uint8 or float32), a folder "
       "written by `hairgan orient` (x.npy), or a lab folder (Ori.png, Conf.png, Depth.png, resized "
       "to the model's size). Writes the orientation volume Y [3, D, H, W] as .npy (and .vdb).");
-  cmd->add_option("--model", *model, "Generator model file (its preset is stored in it)")->required();
+  cmd->add_option("--model", *model, "Generator model file (its preset is stored in it)")
+      ->required();
   cmd->add_option("--input", *input, "x.npy, an orient folder or a lab folder")->required();
   cmd->add_option("-o,--output", *output, "Output volume .npy")->required();
   cmd->add_option("--vdb", *vdb, "Also write an OpenVDB file (orientation + occupancy grids)");
   cmd->add_flag("--int8", *int8, "Store the .npy as int8 (× 127) instead of float32");
+  cmd->add_flag(
+      "--bf16", forward->bfloat16,
+      "Run the generator's 2D part in bfloat16 (about 2x faster on CPUs with AVX512-BF16)");
   cmd->callback([=]() {
-    CheckArgument(FileExtension(*output) == ".npy", "-o " + *output + ": the file must end in .npy");
+    CheckArgument(FileExtension(*output) == ".npy",
+                  "-o " + *output + ": the file must end in .npy");
 #if !HAIRGAN_HAS_VDB
     CheckArgument(vdb->empty(), "--vdb: this build has no OpenVDB");
 #endif
@@ -82,7 +89,7 @@ void AddPredictCommand(CLI::App& app) {
     torch::NoGradGuard no_grad;
     const torch::Tensor in =
         torch::from_blob(const_cast<float*>(x.data.data()), {1, 4, x.height, x.width}).clone();
-    const torch::Tensor out = net::FastGeneratorForward(g.generator, in);
+    const torch::Tensor out = net::FastGeneratorForward(g.generator, in, *forward);
     const Volume y = net::VolumeFromTensor(out);
     WriteVolumeNpy(*output, y, *int8);
     int64_t occupied = 0;
@@ -90,7 +97,8 @@ void AddPredictCommand(CLI::App& app) {
       for (int h = 0; h < y.height; ++h)
         for (int w = 0; w < y.width; ++w) occupied += y.Occupied(d, h, w);
     std::printf("%s: [3, %d, %d, %d], %lld occupied voxels (%.1f %%)\n", output->c_str(), y.depth,
-                y.height, y.width, static_cast<long long>(occupied), 100.0 * occupied / y.VoxelCount());
+                y.height, y.width, static_cast<long long>(occupied),
+                100.0 * occupied / y.VoxelCount());
 #if HAIRGAN_HAS_VDB
     if (!vdb->empty()) {
       WriteVolumeVdb(*vdb, y);

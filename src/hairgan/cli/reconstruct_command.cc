@@ -87,6 +87,9 @@ void AddReconstructCommand(CLI::App& app) {
                   "Strand files to write, comma-separated: data, hair, usda, ply, obj")
       ->capture_default_str();
   AddSynthesisOptions(cmd, &args->options.synthesis);
+  cmd->add_flag(
+      "--bf16", args->options.forward.bfloat16,
+      "Run the generator's 2D part in bfloat16 (about 2x faster on CPUs with AVX512-BF16)");
   cmd->add_option("--points", o.synthesis.growth.points_per_strand,
                   "Points per strand (0 = keep the integration points)")
       ->capture_default_str();

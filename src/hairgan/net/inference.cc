@@ -1,5 +1,7 @@
 #include "hairgan/net/inference.h"
 
+#include <ATen/autocast_mode.h>
+
 #include <cstring>
 
 #include "hairgan/core/errors.h"
@@ -55,11 +57,36 @@ torch::Tensor RunDirectConv3d(ConvBlock& block, const torch::Tensor& x,
   return out;
 }
 
+// CPU autocast to bfloat16 for a scope (restores the previous state and drops the cast weights).
+class BFloat16Scope {
+ public:
+  explicit BFloat16Scope(bool enabled) : enabled_(enabled) {
+    if (!enabled_) return;
+    was_enabled_ = at::autocast::is_cpu_enabled();
+    was_dtype_ = at::autocast::get_autocast_cpu_dtype();
+    at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+    at::autocast::set_cpu_enabled(true);
+  }
+  ~BFloat16Scope() {
+    if (!enabled_) return;
+    at::autocast::set_cpu_enabled(was_enabled_);
+    at::autocast::set_autocast_cpu_dtype(was_dtype_);
+    at::autocast::clear_cache();
+  }
+  BFloat16Scope(const BFloat16Scope&) = delete;
+  BFloat16Scope& operator=(const BFloat16Scope&) = delete;
+
+ private:
+  bool enabled_, was_enabled_ = false;
+  at::ScalarType was_dtype_ = at::kBFloat16;
+};
+
 }  // namespace
 
 torch::Tensor FastGeneratorHeads(Generator& g, const torch::Tensor& maps,
                                  const FastForwardOptions& options) {
   torch::InferenceMode guard;
+  BFloat16Scope bf16(options.bfloat16);
   const Preset& p = g->preset;
   CheckArgument(maps.dim() == 4 && maps.size(1) == 4 && maps.size(2) == p.image_size &&
                     maps.size(3) == p.image_size && maps.scalar_type() == torch::kFloat,

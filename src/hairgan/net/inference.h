@@ -23,6 +23,11 @@ namespace hairgan::net {
 struct FastForwardOptions {
   bool channels_last = true;  // run the 2D convs on NHWC tensors (false: NCHW as given)
   bool direct_conv3d = true;  // 3D refinement by Conv3x3x3Direct (false: libtorch conv3d)
+  // Run the 2D part (trunk and heads, > 99 % of the FLOPs) in bfloat16 through libtorch's CPU
+  // autocast: oneDNN uses the AVX512-BF16 instructions where the CPU has them (else it emulates
+  // them, slowly). Weights are cast per call; the output and the 3D refinement stay float32.
+  // Accuracy cost: see bench/net_bench.cc and docs/net.md.
+  bool bfloat16 = false;
 };
 
 // Inference forward: maps [B, 4, S, S] float32 → volume [B, 3, D, H, W] float32 (contiguous).

@@ -1,5 +1,6 @@
 #include "hairgan/net/networks.h"
 
+#include <ATen/autocast_mode.h>
 #include <gtest/gtest.h>
 
 #include "hairgan/core/errors.h"
@@ -69,7 +70,8 @@ TEST(VolumeFromTensor, CopiesOneSampleInCOrder) {
   EXPECT_EQ(v.at(0, 0, 0, 0), 72.0f);  // sample 1 starts after 3·2·3·4 = 72 values
   EXPECT_EQ(v.at(2, 1, 2, 3), t[1][2][1][2][3].item<float>());
   // A non-contiguous view is copied in logical order.
-  const Volume p = VolumeFromTensor(t.permute({0, 1, 2, 4, 3}).contiguous().permute({0, 1, 2, 4, 3}), 1);
+  const Volume p =
+      VolumeFromTensor(t.permute({0, 1, 2, 4, 3}).contiguous().permute({0, 1, 2, 4, 3}), 1);
   EXPECT_EQ(p.data, v.data);
 }
 
@@ -178,6 +180,25 @@ TEST_F(NetTest, FastForwardEqualsModule) {
           << "channels_last=" << channels_last << " direct=" << direct;
     }
   }
+}
+
+TEST_F(NetTest, BFloat16ForwardIsCloseToFloat) {
+  Generator g(tiny);
+  torch::NoGradGuard no_grad;
+  for (auto& p : g->parameters()) p.uniform_(-0.3, 0.3);
+  const torch::Tensor x = torch::rand({1, 4, 128, 128});
+  const torch::Tensor plain = FastGeneratorForward(g, x);
+  FastForwardOptions options;
+  options.bfloat16 = true;
+  const torch::Tensor half = FastGeneratorForward(g, x, options);
+  EXPECT_FALSE(at::autocast::is_cpu_enabled()) << "autocast state restored";
+  ASSERT_EQ(half.scalar_type(), torch::kFloat);
+  ASSERT_EQ(ShapeOf(half), ShapeOf(plain));
+  const double relative =
+      (half - plain).abs().mean().item<double>() / plain.abs().mean().item<double>();
+  std::printf("bfloat16: mean relative difference %.4f\n", relative);
+  EXPECT_GT(relative, 0.0) << "bfloat16 must actually have run";
+  EXPECT_LT(relative, 0.05);
 }
 
 }  // namespace

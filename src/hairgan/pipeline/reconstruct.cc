@@ -150,7 +150,7 @@ Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResul
                                               {1, 4, r.photo.x.height, r.photo.x.width})
                                  .clone();
     net::Generator g = generator.generator;  // shares the module
-    r.volume = net::VolumeFromTensor(net::FastGeneratorForward(g, in));
+    r.volume = net::VolumeFromTensor(net::FastGeneratorForward(g, in, options.forward));
   }
   r.timings.push_back({"generator", SecondsSince(start)});
   SynthesizeReconstruction(options, "the network's output volume", &r);

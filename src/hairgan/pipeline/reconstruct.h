@@ -20,6 +20,7 @@
 #include "hairgan/core/types.h"
 #include "hairgan/dataset/pose.h"
 #include "hairgan/eval/image_metrics.h"
+#include "hairgan/net/inference.h"
 #include "hairgan/net/model_file.h"
 #include "hairgan/photo/photo_to_maps.h"
 #include "hairgan/synth/synthesize.h"
@@ -33,6 +34,8 @@ struct ReconstructOptions {
   SynthesisOptions synthesis;
   // Generator model file; "" = DefaultModelPath().
   std::string model_path;
+  // How the generator runs (net/inference.h; e.g. bfloat16).
+  net::FastForwardOptions forward;
   // Throws InvalidArgument naming the field.
   void Check() const;
 };

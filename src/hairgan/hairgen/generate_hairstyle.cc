@@ -53,9 +53,17 @@ struct HeadFrame {
     int bin = static_cast<int>(std::floor((azimuth + M_PI) / (2 * M_PI) * kAzimuthBins));
     return hairline[std::min(kAzimuthBins - 1, std::max(0, bin))];
   }
+  // Half-width of the face zone at local height y: an oval through the jaw's widest point, 4 cm
+  // below the chin and 4 cm above the brows (cut off at the brows), so hair framing the face
+  // follows its outline instead of hanging in straight curtains at the cheekbones' width.
+  double FaceHalfWidth(double y) const {
+    const double top = brow_y + 0.04, bottom = chin_y - 0.04;
+    const double centre = 0.5 * (top + bottom), half_height = 0.5 * (top - bottom);
+    const double t = (y - centre) / half_height;
+    return t * t >= 1 ? 0.0 : face_half_width * std::sqrt(1 - t * t);
+  }
   bool InFace(const Vec3& l) const {
-    return l.z() > face_front_z && std::abs(l.x()) < face_half_width && l.y() < brow_y &&
-           l.y() > chin_y - 0.04;
+    return l.z() > face_front_z && l.y() < brow_y && std::abs(l.x()) < FaceHalfWidth(l.y());
   }
 };
 
@@ -140,6 +148,9 @@ struct StrandPlan {
   double shoulder_side = -1;     // +1: slides in front of the shoulders, −1 behind
   bool fringe = false;
   double fringe_gap = 0;  // m, a fringe strand stops this far above the brows
+  // m, other hair falling over the middle of the forehead stops this far above the brows (varied
+  // per strand, so the forehead edge is not one straight cut).
+  double forehead_gap = 0;
 };
 
 // Strand length per unit of centre-line length added by curls (helix) and waves (sine).
@@ -181,6 +192,7 @@ StrandPlan PlanStrand(const HairstyleParams& p, const HeadFrame& f, const ScalpP
     plan.length = p.fringe_length * rng.Uniform(0.85, 1.1);
     plan.fringe_gap = rng.Uniform(0.004, 0.014);
   }
+  plan.forehead_gap = rng.Uniform(0.0, 0.03);
 
   // Combing direction on the scalp.
   const Vec3 down_t = Tangential(down, n);
@@ -260,12 +272,17 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     if (plan.fringe) {
       if (l.y() < f.brow_y + plan.fringe_gap && l.z() > f.face_front_z - 0.03 && s > 0.01) break;
     }
+    if (!plan.fringe && s > 0.01 && l.z() > f.face_front_z &&
+        l.y() < f.brow_y + plan.forehead_gap && f.Local(pos).y() >= f.brow_y + plan.forehead_gap &&
+        std::abs(l.x()) < 0.75 * f.FaceHalfWidth(f.brow_y)) {
+      break;  // hair coming down over the middle of the forehead ends above the brows
+    }
     if (f.InFace(l) && !(plan.fringe && l.y() > f.brow_y)) {
-      // Hair coming down over the middle of the forehead ends above the brows (it joins the
-      // fringe); hair at the sides of the face is pushed out sideways.
-      if (std::abs(l.x()) < 0.75 * f.face_half_width && f.Local(pos).y() >= f.brow_y && s > 0.01)
-        break;
-      l.x() = plan.side * (f.face_half_width + 0.003);
+      // Hair at the sides of the face is pushed out sideways, onto the face's oval (on the side it
+      // is on; the planned side only near the middle).
+      const double side =
+          std::abs(l.x()) > 0.3 * f.face_half_width ? (l.x() >= 0 ? 1.0 : -1.0) : plan.side;
+      l.x() = side * (f.FaceHalfWidth(l.y()) + 0.003);
       next = f.World(l);
       contact = true;
     }
@@ -428,7 +445,7 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
         q = centre[i][j];
         l = frame.Local(q);
         if (frame.InFace(l) && !(plans[i].fringe && l.y() > frame.brow_y)) {
-          l.x() = (l.x() >= 0 ? 1 : -1) * (frame.face_half_width + 0.003);
+          l.x() = (l.x() >= 0 ? 1 : -1) * (frame.FaceHalfWidth(l.y()) + 0.003);
           q = frame.World(l);
         }
         for (int k = 0; k < 4 && bust.SignedDistance(q) < kHairBustMargin; ++k)

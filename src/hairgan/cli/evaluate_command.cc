@@ -43,7 +43,7 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--data", *data, "Dataset folder (with manifest.json)")->required();
   cmd->add_option("--split", *split, "train, val, test or all")->capture_default_str();
   cmd->add_option("--json", *json_path, "Also write the results as JSON to this file");
-  cmd->add_option("--limit", *limit, "Evaluate at most this many samples (0 = all)")
+  cmd->add_option("--limit", *limit, "Evaluate at most this many samples, spread evenly over the split (0 = all)")
       ->capture_default_str();
   auto forward = std::make_shared<net::FastForwardOptions>();
   cmd->add_flag("--bf16", forward->bfloat16,
@@ -52,14 +52,16 @@ void AddEvaluateCommand(CLI::App& app) {
     at::set_num_threads(ThreadCount());
     net::LoadedGenerator g = net::LoadGenerator(*model);
     const train::DatasetSource source(*data, *split, g.preset.name);
-    const int64_t n = *limit > 0 ? std::min<int64_t>(*limit, source.size()) : source.size();
+    const std::vector<int64_t> picked =
+        EvenlySpacedIndices(source.size(), *limit > 0 ? *limit : source.size());
+    const int64_t n = static_cast<int64_t>(picked.size());
     std::vector<VolumeMetrics> all;
     nlohmann::json per_sample = nlohmann::json::array();
     std::printf("%-28s %7s %9s %7s %9s %11s\n", "sample", "IoU", "precision", "recall", "angle(°)",
                 "undirected");
     Progress progress("evaluate", n, true);
     torch::NoGradGuard no_grad;
-    for (int64_t i = 0; i < n; ++i) {
+    for (int64_t i : picked) {
       const train::Batch b = train::LoadBatch(source, {i}, 0);
       const torch::Tensor out = net::FastGeneratorForward(g.generator, b.maps, *forward);
       const Volume pred = net::VolumeFromTensor(out), truth = net::VolumeFromTensor(b.volumes);

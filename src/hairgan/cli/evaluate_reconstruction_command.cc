@@ -33,7 +33,12 @@ void RunEvaluateReconstruction(const EvaluateReconstructionArgs& args) {
   for (const SampleRecord& r : manifest.samples)
     if (args.split == "all" || r.split == args.split) records.push_back(r);
   CheckArgument(!records.empty(), args.data + ": no sample in split '" + args.split + "'");
-  if (args.limit > 0 && static_cast<int>(records.size()) > args.limit) records.resize(args.limit);
+  if (args.limit > 0 && static_cast<int>(records.size()) > args.limit) {
+    std::vector<SampleRecord> spread;
+    for (int64_t i : EvenlySpacedIndices(static_cast<int64_t>(records.size()), args.limit))
+      spread.push_back(records[i]);
+    records = std::move(spread);
+  }
   const Bust bust = Bust::Procedural();
   std::printf("%-28s %7s %7s %7s %9s %9s %8s\n", "sample", "sil.IoU", "prec", "recall", "undir(°)",
               "dir(°)", "vol.IoU");
@@ -98,7 +103,8 @@ void AddEvaluateReconstructionCommand(CLI::App& app) {
   cmd->add_option("--model", args->model, "Generator model file")->required();
   cmd->add_option("--data", args->data, "Dataset folder (with manifest.json)")->required();
   cmd->add_option("--split", args->split, "train, val, test or all")->capture_default_str();
-  cmd->add_option("--limit", args->limit, "At most this many samples (0 = all)")
+  cmd->add_option("--limit", args->limit,
+                  "At most this many samples, spread evenly over the split (0 = all)")
       ->capture_default_str();
   cmd->add_flag(
       "--ground-truth", args->ground_truth,

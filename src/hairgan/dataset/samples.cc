@@ -77,7 +77,8 @@ SampleRecord RecordFromJson(const json& j, const std::string& path) {
   r.x_path = Field<std::string>(j, "x", path);
   r.y_path = Field<std::string>(j, "y", path);
   const auto rot = Field<std::vector<double>>(j, "rotation_deg", path);
-  if (rot.size() != 3) throw FormatError(path, -1, "sample " + r.id + ": rotation_deg needs 3 values");
+  if (rot.size() != 3)
+    throw FormatError(path, -1, "sample " + r.id + ": rotation_deg needs 3 values");
   r.rotation_deg = {rot[0], rot[1], rot[2]};
   r.orient_iterations = Field<int>(j, "orient_iterations", path);
   r.seed = Field<uint64_t>(j, "seed", path);
@@ -87,16 +88,15 @@ SampleRecord RecordFromJson(const json& j, const std::string& path) {
   return r;
 }
 
-bool SameRecord(const SampleRecord& a, const SampleRecord& b) {
-  return ToJson(a) == ToJson(b);
-}
+bool SameRecord(const SampleRecord& a, const SampleRecord& b) { return ToJson(a) == ToJson(b); }
 
 }  // namespace
 
 std::string ManifestFileName(int shard_index, int shard_count) {
   if (shard_count <= 1) return kManifestName;
   char name[64];
-  std::snprintf(name, sizeof(name), "manifest.shard-%03d-of-%03d.json", shard_index + 1, shard_count);
+  std::snprintf(name, sizeof(name), "manifest.shard-%03d-of-%03d.json", shard_index + 1,
+                shard_count);
   return name;
 }
 
@@ -159,6 +159,13 @@ DatasetManifest ReadManifestFile(const std::string& path) {
   if (!samples.is_array()) throw FormatError(path, -1, "field 'samples' must be an array");
   for (const json& s : samples) m.samples.push_back(RecordFromJson(s, path));
   return m;
+}
+
+std::vector<int64_t> EvenlySpacedIndices(int64_t size, int64_t count) {
+  const int64_t n = std::max<int64_t>(0, std::min(size, count));
+  std::vector<int64_t> out(n);
+  for (int64_t i = 0; i < n; ++i) out[i] = i * size / n;
+  return out;
 }
 
 DatasetManifest MergeManifests(const std::vector<DatasetManifest>& shards) {

@@ -37,11 +37,11 @@ struct SampleRecord {
   std::string y_path;
   Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();  // about X, Y, Z through the box centre
   int orient_iterations = 3;
-  uint64_t seed = 0;      // seed of everything random in this sample (render look, iterations)
+  uint64_t seed = 0;  // seed of everything random in this sample (render look, iterations)
 };
 
 struct DatasetManifest {
-  std::string preset;          // preset name (core/model_space.h)
+  std::string preset;  // preset name (core/model_space.h)
   uint64_t seed = 0;
   int poses_per_hairstyle = 0;
   int shard_index = 0, shard_count = 1;
@@ -70,6 +70,11 @@ std::string ManifestFileName(int shard_index, int shard_count);
 // Joins shard manifests of one dataset: same preset and seed required (InvalidArgument otherwise);
 // samples are ordered by id, duplicates (same id) must be identical and are kept once.
 DatasetManifest MergeManifests(const std::vector<DatasetManifest>& shards);
+
+// min(count, size) indices spread evenly over [0, size): floor(i·size/n), i = 0 .. n−1. Manifests
+// are sorted by sample id, so the first n samples of a split are a few hairstyles in all their
+// poses; a validation or --limit subset takes these instead.
+std::vector<int64_t> EvenlySpacedIndices(int64_t size, int64_t count);
 
 // Writes X and Y of a sample (quantised as in the header comment), each atomically. `x` is
 // [4, S, S] in [0, 1]; `y` is [3, D, H, W].

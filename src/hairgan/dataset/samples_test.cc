@@ -108,4 +108,15 @@ TEST(Samples, ManifestRoundTripAndMerge) {
 }
 
 }  // namespace
+TEST(Samples, EvenlySpacedIndicesSpreadOverTheSplit) {
+  EXPECT_EQ(EvenlySpacedIndices(10, 4), (std::vector<int64_t>{0, 2, 5, 7}));
+  EXPECT_EQ(EvenlySpacedIndices(3, 8), (std::vector<int64_t>{0, 1, 2}));  // all when fewer
+  EXPECT_TRUE(EvenlySpacedIndices(0, 5).empty());
+  EXPECT_TRUE(EvenlySpacedIndices(5, 0).empty());
+  // 48 of 720 validation samples (24 per hairstyle): 48 different hairstyles, not 2.
+  const std::vector<int64_t> v = EvenlySpacedIndices(720, 48);
+  ASSERT_EQ(v.size(), 48u);
+  for (size_t i = 1; i < v.size(); ++i) EXPECT_EQ(v[i] - v[i - 1], 15);
+}
+
 }  // namespace hairgan

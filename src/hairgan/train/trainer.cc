@@ -26,7 +26,8 @@ void TrainOptions::Check() const {
   GetPreset(preset);
   CheckArgument(iterations >= 0, "iterations must be ≥ 0");
   CheckArgument(batch_size >= 1, "batch size must be ≥ 1");
-  CheckArgument(device == "cpu" || device == "cuda", "device must be cpu or cuda, got '" + device + "'");
+  CheckArgument(device == "cpu" || device == "cuda",
+                "device must be cpu or cuda, got '" + device + "'");
   CheckArgument(lr_d > 0 && lr_g > 0, "learning rates must be positive");
   CheckArgument(beta1 >= 0 && beta1 < 1 && beta2 >= 0 && beta2 < 1, "Adam betas must be in [0, 1)");
   CheckArgument(log_every >= 1 && checkpoint_every >= 1, "log / checkpoint intervals must be ≥ 1");
@@ -78,7 +79,9 @@ torch::Tensor Epsilon(uint64_t seed, int64_t step, int batch, int rank) {
 }  // namespace
 
 Trainer::Trainer(const TrainOptions& options, std::shared_ptr<Distributed> distributed)
-    : options_(options), preset_(GetPreset(options.preset)), device_(ChooseDevice(options.device)),
+    : options_(options),
+      preset_(GetPreset(options.preset)),
+      device_(ChooseDevice(options.device)),
       distributed_(std::move(distributed)) {
   options_.Check();
   torch::manual_seed(options_.seed);
@@ -115,8 +118,8 @@ StepResult Trainer::Step(const Batch& batch) {
   const torch::Tensor fake = generator_->forward(maps);
 
   optimizer_d_->zero_grad();
-  const DiscriminatorLoss ld = ComputeDiscriminatorLoss(options_.losses, discriminator_, maps, real,
-                                                        fake.detach(), epsilon);
+  const DiscriminatorLoss ld =
+      ComputeDiscriminatorLoss(options_.losses, discriminator_, maps, real, fake.detach(), epsilon);
   ld.total.backward();
   if (distributed_) {
     std::vector<torch::Tensor> grads = Gradients(*discriminator_);
@@ -160,7 +163,9 @@ void Trainer::SaveCheckpoint(const std::string& path) const {
   std::ostringstream bytes;
   archive.save_to(bytes);
   const std::string data = bytes.str();
-  AtomicWrite(path, [&](std::ostream& out) { out.write(data.data(), static_cast<std::streamsize>(data.size())); });
+  AtomicWrite(path, [&](std::ostream& out) {
+    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+  });
 }
 
 void Trainer::LoadCheckpoint(const std::string& path) {
@@ -173,9 +178,10 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   c10::IValue preset;
   archive.read("preset", preset);
   if (!preset.isString() || preset.toStringRef() != preset_.name) {
-    throw FormatError(path, -1, "checkpoint was made for preset '" +
-                                    (preset.isString() ? preset.toStringRef() : std::string("?")) +
-                                    "', not '" + preset_.name + "'");
+    throw FormatError(path, -1,
+                      "checkpoint was made for preset '" +
+                          (preset.isString() ? preset.toStringRef() : std::string("?")) +
+                          "', not '" + preset_.name + "'");
   }
   archive.read("generator", g);
   archive.read("discriminator", d);
@@ -194,9 +200,10 @@ nlohmann::json Validate(net::Generator& generator, const SampleSource& source, i
                         torch::Device device) {
   torch::NoGradGuard no_grad;
   generator->eval();
-  const int64_t n = std::min<int64_t>(source.size(), max_samples);
+  const std::vector<int64_t> picked = EvenlySpacedIndices(source.size(), max_samples);
+  const int64_t n = static_cast<int64_t>(picked.size());
   std::vector<VolumeMetrics> all;
-  for (int64_t i = 0; i < n; ++i) {
+  for (int64_t i : picked) {
     const Batch b = LoadBatch(source, {i}, 0);
     const torch::Tensor out = generator->forward(b.maps.to(device));
     const Volume pred = net::VolumeFromTensor(out), truth = net::VolumeFromTensor(b.volumes);
@@ -268,7 +275,8 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
   std::shared_ptr<Distributed> distributed = Distributed::FromEnvironment();
   const int rank = distributed ? distributed->rank() : 0;
   const bool writer = rank == 0;
-  if (!train_source) train_source = std::make_shared<DatasetSource>(data_dir, "train", options.preset);
+  if (!train_source)
+    train_source = std::make_shared<DatasetSource>(data_dir, "train", options.preset);
   if (!val_source && options.validate_every > 0 && !data_dir.empty()) {
     try {
       val_source = std::make_shared<DatasetSource>(data_dir, "val", options.preset);
@@ -282,7 +290,8 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
   TrainSummary summary;
   if (resume) {
     const std::vector<fs::path> existing = ListCheckpoints(checkpoints);
-    if (existing.empty()) throw InvalidArgument(run_dir + ": --resume but no checkpoint in " + checkpoints.string());
+    if (existing.empty())
+      throw InvalidArgument(run_dir + ": --resume but no checkpoint in " + checkpoints.string());
     trainer.LoadCheckpoint(existing.back().string());
     if (writer) {
       TruncateLog(run / "train_log.csv", trainer.step());
@@ -295,9 +304,11 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
     nlohmann::json o = options.ToJson();
     o["data"] = data_dir;
     o["world_size"] = distributed ? distributed->world_size() : 1;
-    AtomicWrite((run / "options.json").string(), [&](std::ostream& out) { out << o.dump(1) << "\n"; });
+    AtomicWrite((run / "options.json").string(),
+                [&](std::ostream& out) { out << o.dump(1) << "\n"; });
     if (!val_source && options.validate_every > 0) {
-      std::fprintf(stderr, "train: no validation split in %s: validation skipped\n", data_dir.c_str());
+      std::fprintf(stderr, "train: no validation split in %s: validation skipped\n",
+                   data_dir.c_str());
     }
   }
   summary.first_step = trainer.step();
@@ -325,7 +336,8 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
     if (!writer) return;
     const fs::path path = checkpoints / CheckpointName(trainer.step());
     trainer.SaveCheckpoint(path.string());
-    nlohmann::json meta = {{"step", trainer.step()}, {"data", data_dir}, {"options", options.ToJson()}};
+    nlohmann::json meta = {
+        {"step", trainer.step()}, {"data", data_dir}, {"options", options.ToJson()}};
     if (!summary.last_validation.is_null()) meta["validation"] = summary.last_validation;
     net::SaveGenerator((run / "model.pt").string(), trainer.generator(), meta);
     summary.checkpoint = path.string();
@@ -348,10 +360,12 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
       const StepResult r = trainer.Step(batch);
       progress.Advance();
       char status[160];
-      std::snprintf(status, sizeof(status), "D %.4g (W %.4g GP %.3g) G %.4g (content %.4g style %.4g)",
-                    r.loss_d, r.wasserstein, r.gradient_penalty, r.loss_g, r.content, r.style);
+      std::snprintf(status, sizeof(status),
+                    "D %.4g (W %.4g GP %.3g) G %.4g (content %.4g style %.4g)", r.loss_d,
+                    r.wasserstein, r.gradient_penalty, r.loss_g, r.content, r.style);
       progress.SetStatus(status);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (writer && (r.step % options.log_every == 0 || r.step == options.iterations)) {
         char line[256];
         std::snprintf(line, sizeof(line), "%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3f",
@@ -360,21 +374,24 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
         AppendLine(run / "train_log.csv",
                    "step,loss_d,wasserstein,gradient_penalty,loss_g,content,style,seconds", line);
       }
-      if (writer && val_source && options.validate_every > 0 && r.step % options.validate_every == 0) {
+      if (writer && val_source && options.validate_every > 0 &&
+          r.step % options.validate_every == 0) {
         summary.last_validation = Validate(trainer.generator(), *val_source,
                                            options.validation_samples, trainer.device());
         char line[256];
         const nlohmann::json& v = summary.last_validation;
-        std::snprintf(line, sizeof(line), "%lld,%.5f,%.5f,%.5f,%.3f,%.3f",
-                      static_cast<long long>(r.step), v["iou"].get<double>(),
-                      v["precision"].get<double>(), v["recall"].get<double>(),
-                      v["directed_angle_deg"].get<double>(), v["undirected_angle_deg"].get<double>());
+        std::snprintf(
+            line, sizeof(line), "%lld,%.5f,%.5f,%.5f,%.3f,%.3f", static_cast<long long>(r.step),
+            v["iou"].get<double>(), v["precision"].get<double>(), v["recall"].get<double>(),
+            v["directed_angle_deg"].get<double>(), v["undirected_angle_deg"].get<double>());
         AppendLine(run / "val_log.csv",
                    "step,iou,precision,recall,directed_angle_deg,undirected_angle_deg", line);
         if (v["iou"].get<double>() > best_iou) {
           best_iou = v["iou"].get<double>();
-          const nlohmann::json meta = {{"step", trainer.step()}, {"data", data_dir},
-                                       {"options", options.ToJson()}, {"validation", v}};
+          const nlohmann::json meta = {{"step", trainer.step()},
+                                       {"data", data_dir},
+                                       {"options", options.ToJson()},
+                                       {"validation", v}};
           net::SaveGenerator((run / "best_model.pt").string(), trainer.generator(), meta);
         }
       }

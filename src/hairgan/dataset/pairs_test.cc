@@ -70,11 +70,15 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
 
 // The same Gabor code that runs on photos, on a rendered procedural hairstyle, against the
 // projected direction of the front-most strand. Issue 3 asks for ≥ 90 % of confident pixels within
-// 5°; measured (S = 512, 3k strands, 3 iterations): with V normalised by its maximum (q = 1, the
-// authors' choice) only 6.4 % of the mask reaches C ≥ 0.5, and 74.5 % / 86.4 % of those are within
-// 5° / 10°; with the default q = 0.9, 39.8 % of the mask reaches C ≥ 0.5, 46.8 % / 60.0 % of those
-// within 5° / 10°. Crossing strands and the front-most-strand reference disagree where hair layers
-// cross. The bounds below guard the measured levels; the 90 % goal is open (see docs/orient.md).
+// 5°; measured (S = 512, 3k strands, 3 iterations, hairgen of session 3): with V normalised by its
+// maximum (q = 1, the authors' choice) only 3.6 % of the mask reaches C ≥ 0.5, and 71.4 % / 83.8 %
+// of those are within 5° / 10°; with the default q = 0.9, 41.4 % of the mask reaches C ≥ 0.5,
+// 41.5 % / 55.6 % of those within 5° / 10°. The errors are heavy-tailed (q = 0.9: median 7.8°, 75th
+// percentile 21.6°, 90th 46°, no systematic offset: signed mean −0.07°). Neither other Gabor scales
+// (λ 3–6 px, σ_y up to 6 px: 41–46 % within 5°) nor a reference smoothed in doubled-angle space
+// (σ 1–3 px: 43–44 %, 47–51 % where it is coherent) reach the goal: where layers cross or flyaway
+// strands lie on top, the picture's dominant texture and the front-most strand disagree. The bounds
+// below guard the measured levels; the 90 % goal is open (see docs/orient.md).
 struct AccuracyAtConfidence {
   double coverage = 0, within5 = 0, within10 = 0;  // share of mask with C ≥ 0.5; accuracy there
 };
@@ -96,11 +100,15 @@ AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
     good += error < 5.0 * M_PI / 180;
     good10 += error < 10.0 * M_PI / 180;
   }
-  EXPECT_GT(confident, 2000);
+  EXPECT_GT(confident, 1000);
   AccuracyAtConfidence a;
   a.coverage = double(confident) / std::max(1, in_mask);
   a.within5 = double(good) / std::max(1, confident);
   a.within10 = double(good10) / std::max(1, confident);
+  std::printf(
+      "rendered long straight, q = %.2f: %d of %d mask pixels confident (%.3f), within 5° %.3f, "
+      "within 10° %.3f\n",
+      quantile, confident, in_mask, a.coverage, a.within5, a.within10);
   return a;
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/forward_options.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/progress.h"
 #include "hairgan/core/threads.h"
@@ -43,11 +44,11 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--data", *data, "Dataset folder (with manifest.json)")->required();
   cmd->add_option("--split", *split, "train, val, test or all")->capture_default_str();
   cmd->add_option("--json", *json_path, "Also write the results as JSON to this file");
-  cmd->add_option("--limit", *limit, "Evaluate at most this many samples, spread evenly over the split (0 = all)")
+  cmd->add_option("--limit", *limit,
+                  "Evaluate at most this many samples, spread evenly over the split (0 = all)")
       ->capture_default_str();
   auto forward = std::make_shared<net::FastForwardOptions>();
-  cmd->add_flag("--bf16", forward->bfloat16,
-                "Run the generator's 2D part in bfloat16 (measures its accuracy cost)");
+  AddForwardOptions(cmd, forward.get());
   cmd->callback([=]() {
     at::set_num_threads(ThreadCount());
     net::LoadedGenerator g = net::LoadGenerator(*model);

@@ -5,6 +5,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/forward_options.h"
 #include "hairgan/cli/synthesis_options.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/progress.h"
@@ -111,9 +112,7 @@ void AddEvaluateReconstructionCommand(CLI::App& app) {
       "Grow the strands from each sample's ground-truth volume Y instead of the "
       "generator's output: measures the synthesis alone (the model still sets the preset)");
   AddSynthesisOptions(cmd, &args->options.synthesis);
-  cmd->add_flag(
-      "--bf16", args->options.forward.bfloat16,
-      "Run the generator's 2D part in bfloat16 (about 2x faster on CPUs with AVX512-BF16)");
+  AddForwardOptions(cmd, &args->options.forward);
   cmd->add_option("--json", args->json_path, "Also write the results as JSON to this file");
   cmd->callback([args]() { RunEvaluateReconstruction(*args); });
 }

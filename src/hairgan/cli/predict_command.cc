@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/forward_options.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
@@ -74,9 +75,7 @@ void AddPredictCommand(CLI::App& app) {
   cmd->add_option("-o,--output", *output, "Output volume .npy")->required();
   cmd->add_option("--vdb", *vdb, "Also write an OpenVDB file (orientation + occupancy grids)");
   cmd->add_flag("--int8", *int8, "Store the .npy as int8 (× 127) instead of float32");
-  cmd->add_flag(
-      "--bf16", forward->bfloat16,
-      "Run the generator's 2D part in bfloat16 (about 2x faster on CPUs with AVX512-BF16)");
+  AddForwardOptions(cmd, forward.get());
   cmd->callback([=]() {
     CheckArgument(FileExtension(*output) == ".npy",
                   "-o " + *output + ": the file must end in .npy");

@@ -5,6 +5,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/forward_options.h"
 #include "hairgan/cli/synthesis_options.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/progress.h"
@@ -87,9 +88,7 @@ void AddReconstructCommand(CLI::App& app) {
                   "Strand files to write, comma-separated: data, hair, usda, ply, obj")
       ->capture_default_str();
   AddSynthesisOptions(cmd, &args->options.synthesis);
-  cmd->add_flag(
-      "--bf16", args->options.forward.bfloat16,
-      "Run the generator's 2D part in bfloat16 (about 2x faster on CPUs with AVX512-BF16)");
+  AddForwardOptions(cmd, &args->options.forward);
   cmd->add_option("--points", o.synthesis.growth.points_per_strand,
                   "Points per strand (0 = keep the integration points)")
       ->capture_default_str();

@@ -131,16 +131,27 @@ net::LoadedGenerator LoadModelForReconstruction(const std::string& path) {
   return net::LoadGenerator(path);
 }
 
+namespace {
+
+// Checks the options and that the maps fit `preset`; the result holds the photo and its timings.
+Reconstruction StartReconstruction(const ReconstructOptions& options, PhotoResult photo,
+                                   const Preset& preset, const std::string& preset_role) {
+  options.Check();
+  CheckArgument(photo.x.width == preset.image_size && photo.x.channels == 4,
+                "maps X are " + std::to_string(photo.x.width) + "², " + preset_role + " (" +
+                    preset.name + ") expects " + std::to_string(preset.image_size) + "²");
+  Reconstruction r(std::move(photo));
+  r.preset = preset;
+  for (const auto& [stage, seconds] : r.photo.timings) r.timings.push_back({stage, seconds});
+  return r;
+}
+
+}  // namespace
+
 Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResult photo,
                                    const net::LoadedGenerator& generator) {
-  options.Check();
-  CheckArgument(photo.x.width == generator.preset.image_size && photo.x.channels == 4,
-                "maps X are " + std::to_string(photo.x.width) + "², the model (preset " +
-                    generator.preset.name + ") expects " +
-                    std::to_string(generator.preset.image_size) + "²");
-  Reconstruction r(std::move(photo));
-  r.preset = generator.preset;
-  for (const auto& [stage, seconds] : r.photo.timings) r.timings.push_back({stage, seconds});
+  Reconstruction r =
+      StartReconstruction(options, std::move(photo), generator.preset, "the model's preset");
 
   auto start = std::chrono::steady_clock::now();
   at::set_num_threads(ThreadCount());
@@ -159,13 +170,7 @@ Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResul
 
 Reconstruction ReconstructFromVolume(const ReconstructOptions& options, PhotoResult photo,
                                      Volume volume, const Preset& preset) {
-  options.Check();
-  CheckArgument(photo.x.width == preset.image_size && photo.x.channels == 4,
-                "maps X are " + std::to_string(photo.x.width) + "², preset " + preset.name +
-                    " has " + std::to_string(preset.image_size) + "²");
-  Reconstruction r(std::move(photo));
-  r.preset = preset;
-  for (const auto& [stage, seconds] : r.photo.timings) r.timings.push_back({stage, seconds});
+  Reconstruction r = StartReconstruction(options, std::move(photo), preset, "preset");
   r.volume = std::move(volume);
   SynthesizeReconstruction(options, "the given volume", &r);
   return r;

@@ -57,13 +57,16 @@ std::vector<uint8_t> HairArcMask(int size) {
   return mask;
 }
 
-// BM_EstimateOrientationMasked/S/iterations/restrict: with the hair-arc mask; restrict = 0 computes
-// every tile (the baseline), 1 skips the tiles far from the mask (OrientOptions::restrict_to_mask).
+// BM_EstimateOrientationMasked/S/iterations/restrict/quadrature: with the hair-arc mask; restrict =
+// 0 computes every tile (the baseline), 1 skips the tiles far from the mask
+// (OrientOptions::restrict_to_mask); quadrature = 1 uses the even + odd energy (with 1 iteration, as
+// recommended, against the default's 3).
 void BM_EstimateOrientationMasked(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
   hairgan::OrientOptions options;
   options.iterations = static_cast<int>(state.range(1));
   options.restrict_to_mask = state.range(2) != 0;
+  options.quadrature = state.range(3) != 0;
   const std::vector<float> grey = StrandPicture(size);
   const std::vector<uint8_t> mask = HairArcMask(size);
   for (auto _ : state) {
@@ -108,10 +111,12 @@ void Sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_EstimateOrientation)->Apply(Sizes);
 BENCHMARK(BM_Filter2DBank)->Apply(Sizes);
 BENCHMARK(BM_EstimateOrientationMasked)
-    ->Args({1024, 3, 0})
-    ->Args({1024, 3, 1})
-    ->Args({512, 3, 0})
-    ->Args({512, 3, 1})
+    ->Args({1024, 3, 0, 0})
+    ->Args({1024, 3, 1, 0})
+    ->Args({1024, 1, 1, 1})
+    ->Args({512, 3, 0, 0})
+    ->Args({512, 3, 1, 0})
+    ->Args({512, 1, 1, 1})
     ->Repetitions(5)
     ->ReportAggregatesOnly(true)
     ->UseRealTime()

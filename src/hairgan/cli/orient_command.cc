@@ -187,6 +187,9 @@ void AddOrientCommand(CLI::App& app) {
                   "What the next iteration filters: 'variance' (normalised V before the clamp) or "
                   "'confidence' (clamped C, the authors' choice)")
       ->capture_default_str();
+  cmd->add_flag("--quadrature", args->orient.quadrature,
+                "Phase-invariant Gabor energy sqrt(even^2 + odd^2) instead of max(0, even): no "
+                "stripes between strands; use with --iterations 1 (not what the shipped model saw)");
   cmd->add_flag("--keep-best-iteration", args->orient.keep_best_iteration,
                 "Keep per pixel the iteration with the highest confidence (default: the last)");
   cmd->add_option("--min-confidence", args->diffuse.min_confidence,

@@ -50,7 +50,9 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
       const bool in_mask = a.mask[v * 128 + u] != 0;
       hair_pixels += in_mask;
       bust_pixels += a.x.at(3, v, u) > 0;
-      if (!in_mask) EXPECT_EQ(a.x.at(2, v, u), 0.0f);
+      if (!in_mask) {
+        EXPECT_EQ(a.x.at(2, v, u), 0.0f);
+      }
       if (in_mask) {  // the direction channels hold a unit vector
         const double dx = 2 * a.x.at(0, v, u) - 1, dy = 2 * a.x.at(1, v, u) - 1;
         EXPECT_NEAR(std::hypot(dx, dy), 1.0, 0.02);
@@ -77,17 +79,19 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
 // percentile 21.6°, 90th 46°, no systematic offset: signed mean −0.07°). Neither other Gabor scales
 // (λ 3–6 px, σ_y up to 6 px: 41–46 % within 5°) nor a reference smoothed in doubled-angle space
 // (σ 1–3 px: 43–44 %, 47–51 % where it is coherent) reach the goal: where layers cross or flyaway
-// strands lie on top, the picture's dominant texture and the front-most strand disagree. The bounds
-// below guard the measured levels; the 90 % goal is open (see docs/orient.md).
+// strands lie on top, the picture's dominant texture and the front-most strand disagree. Part of
+// the gap is the rectified even Gabor response itself: it is 0 a quarter period beside each strand,
+// so θ* and C are striped across the hair; the quadrature energy (OrientOptions::quadrature,
+// 1 iteration) has no stripes and measured 71.7 % of the mask confident, 56.1 % / 71.3 % of those
+// within 5° / 10°. The bounds below guard the measured levels; the 90 % goal is open (see
+// docs/orient.md).
 struct AccuracyAtConfidence {
   double coverage = 0, within5 = 0, within10 = 0;  // share of mask with C ≥ 0.5; accuracy there
 };
 
 AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
-                                             const std::vector<uint8_t>& mask, double quantile) {
-  OrientOptions oo;
-  oo.iterations = 3;
-  oo.normalize_quantile = quantile;
+                                             const std::vector<uint8_t>& mask,
+                                             const OrientOptions& oo) {
   const OrientationField f = EstimateOrientation(oo, r.color, mask);
   int in_mask = 0, confident = 0, good = 0, good10 = 0;
   for (size_t i = 0; i < mask.size(); ++i) {
@@ -106,9 +110,9 @@ AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
   a.within5 = double(good) / std::max(1, confident);
   a.within10 = double(good10) / std::max(1, confident);
   std::printf(
-      "rendered long straight, q = %.2f: %d of %d mask pixels confident (%.3f), within 5° %.3f, "
-      "within 10° %.3f\n",
-      quantile, confident, in_mask, a.coverage, a.within5, a.within10);
+      "rendered long straight, q = %.2f, %d iterations%s: %d of %d mask pixels confident (%.3f), "
+      "within 5° %.3f, within 10° %.3f\n",
+      oo.normalize_quantile, oo.iterations, oo.quadrature ? ", quadrature" : "", confident, in_mask, a.coverage, a.within5, a.within10);
   return a;
 }
 
@@ -120,15 +124,26 @@ TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
   const RenderResult r = RenderStrands(ro, hair, &bust);
   std::vector<uint8_t> mask(512 * 512);
   for (size_t i = 0; i < mask.size(); ++i) mask[i] = r.mask.pixels[i] > 0.5f;
-  const AccuracyAtConfidence by_max = MeasureRenderedAccuracy(r, mask, 1.0);
-  const AccuracyAtConfidence by_default =
-      MeasureRenderedAccuracy(r, mask, OrientOptions().normalize_quantile);
+  OrientOptions defaults;
+  defaults.iterations = 3;
+  OrientOptions by_max_options = defaults;
+  by_max_options.normalize_quantile = 1.0;
+  OrientOptions quadrature_options;
+  quadrature_options.iterations = 1;
+  quadrature_options.quadrature = true;
+  const AccuracyAtConfidence by_max = MeasureRenderedAccuracy(r, mask, by_max_options);
+  const AccuracyAtConfidence by_default = MeasureRenderedAccuracy(r, mask, defaults);
+  const AccuracyAtConfidence quadrature = MeasureRenderedAccuracy(r, mask, quadrature_options);
   EXPECT_GE(by_max.within5, 0.66);
   EXPECT_GE(by_max.within10, 0.79);
   EXPECT_LT(by_max.coverage, 0.12);  // the sparse confidence that q < 1 fixes
   EXPECT_GE(by_default.coverage, 0.35);
   EXPECT_GE(by_default.within5, 0.39);
   EXPECT_GE(by_default.within10, 0.52);
+  // The phase-invariant energy: no stripes of low confidence between strands.
+  EXPECT_GE(quadrature.coverage, 0.65);
+  EXPECT_GE(quadrature.within5, 0.52);
+  EXPECT_GE(quadrature.within10, 0.67);
 }
 
 std::vector<uint8_t> Bytes(const fs::path& p) { return ReadFileBytes(p.string()); }

@@ -119,22 +119,31 @@ Tiling ChooseTiling(int width, int height, int kernel_size, int requested, const
 // Spectra: basis kernel j flipped and placed in the top-left corner of a size × size plane,
 // transformed with cv::dft (CCS packing); convolving a tile with it and reading the result from
 // (k − 1, k − 1) on gives the correlation with basis kernel j.
+// With quadrature the bank holds 2N kernels: rows 0 .. N−1 the kernels of `phase`, rows N .. 2N−1
+// those of phase + π/2, factored together.
 struct FilterBank {
+  int kernels = 0;  // N, or 2N with quadrature
   int basis = 0;
-  std::vector<float> coefficients;  // [N · basis]
+  std::vector<float> coefficients;  // [kernels · basis]
   std::vector<cv::Mat> spectra;     // [basis]
 };
 
 FilterBank ComputeBank(const OrientOptions& options, int size) {
   const int k = options.kernel_size;
-  const int n = options.orientations;
+  const int orientations = options.orientations;
+  const int n = options.quadrature ? 2 * orientations : orientations;
   const int taps = k * k;
   cv::Mat kernels(n, taps, CV_64F);
+  OrientOptions odd = options;
+  odd.phase += kPi / 2;
   for (int i = 0; i < n; ++i) {
-    const std::vector<float> t = GaborKernel(options, kPi * i / n);
+    const std::vector<float> t = i < orientations
+                                     ? GaborKernel(options, kPi * i / orientations)
+                                     : GaborKernel(odd, kPi * (i - orientations) / orientations);
     for (int j = 0; j < taps; ++j) kernels.at<double>(i, j) = t[j];
   }
   FilterBank bank;
+  bank.kernels = n;
   cv::Mat basis_taps;  // [basis, taps]
   if (options.basis_tolerance > 0) {
     cv::Mat w, u, vt;
@@ -184,9 +193,10 @@ std::shared_ptr<const FilterBank> CachedBank(const OrientOptions& options, int s
   static std::mutex mutex;
   static std::list<std::pair<std::string, std::shared_ptr<const FilterBank>>> cache;
   char key[256];
-  std::snprintf(key, sizeof(key), "%d %d %.17g %.17g %.17g %.17g %.17g %d", options.orientations,
-                options.kernel_size, options.sigma_x, options.sigma_y, options.wavelength,
-                options.phase, options.basis_tolerance, size);
+  std::snprintf(key, sizeof(key), "%d %d %.17g %.17g %.17g %.17g %.17g %d %d",
+                options.orientations, options.kernel_size, options.sigma_x, options.sigma_y,
+                options.wavelength, options.phase, options.basis_tolerance, size,
+                options.quadrature ? 1 : 0);
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (auto it = cache.begin(); it != cache.end(); ++it) {
@@ -225,10 +235,12 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
   ParallelFor(0, workers, [&](int64_t worker) {
     cv::Mat tile, tile_spectrum, product;
     const int r = bank.basis;
-    const bool direct = r == n;  // coefficients = identity: read the responses directly
+    const int m = bank.kernels;  // n, or 2n with quadrature
+    const bool direct = r == m;  // coefficients = identity: read the responses directly
     std::vector<cv::Mat> responses(r);
-    std::vector<float> combined(direct ? 0 : static_cast<size_t>(n) * tiling.valid);
-    std::vector<const float*> rows(n), basis_rows(r);
+    std::vector<float> combined(direct ? 0 : static_cast<size_t>(m) * tiling.valid);
+    std::vector<float> energy(options.quadrature ? static_cast<size_t>(n) * tiling.valid : 0);
+    std::vector<const float*> rows(m), basis_rows(r);
     std::vector<float> best_value(tiling.valid), sum(tiling.valid), best_index(tiling.valid);
     for (int64_t a = worker; a < tiles; a += workers) {
       const int64_t t = active[a];
@@ -246,10 +258,10 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
       for (int v = 0; v < valid_h; ++v) {
         for (int j = 0; j < r; ++j) basis_rows[j] = responses[j].ptr<float>(k - 1 + v) + (k - 1);
         if (direct) {
-          for (int i = 0; i < n; ++i) rows[i] = basis_rows[i];
+          for (int i = 0; i < m; ++i) rows[i] = basis_rows[i];
         } else {
           // F_i = Σ_j c_ij B_j on this row.
-          for (int i = 0; i < n; ++i) {
+          for (int i = 0; i < m; ++i) {
             float* out = &combined[static_cast<size_t>(i) * tiling.valid];
             const float* c = &bank.coefficients[static_cast<size_t>(i) * r];
             for (int u = 0; u < valid_w; ++u) out[u] = c[0] * basis_rows[0][u];
@@ -258,6 +270,15 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
               const float* b = basis_rows[j];
               for (int u = 0; u < valid_w; ++u) out[u] += cj * b[u];
             }
+            rows[i] = out;
+          }
+        }
+        if (options.quadrature) {  // F_i = sqrt(even_i² + odd_i²), the local energy
+          for (int i = 0; i < n; ++i) {
+            float* __restrict out = &energy[static_cast<size_t>(i) * tiling.valid];
+            const float* __restrict even = rows[i];
+            const float* __restrict odd = rows[n + i];
+            for (int u = 0; u < valid_w; ++u) out[u] = std::sqrt(even[u] * even[u] + odd[u] * odd[u]);
             rows[i] = out;
           }
         }

@@ -54,6 +54,18 @@
 // cache. Tiles run in parallel (core ParallelFor, --threads). Kernel spectra are cached
 // process-wide per (options, T), at most 8 sets.
 //
+// Quadrature (quadrature = true; an addition to the authors' method): a single real kernel's
+// response to strands of its own orientation swings with their phase: max(0, even ⋆ I) is largest
+// on a bright strand's centre line and 0 a quarter period beside it, so on fine strand texture the
+// argmax there is picked from noise and θ*, C come out striped across the hair every λ/2 pixels
+// (seen on a 512² render of long straight hair: 88° on the strands, random angles at C < 0.1
+// between them). The energy sqrt(even² + odd²) does not depend on the phase. The bank then holds
+// 2N kernels (factored together, so r roughly doubles and so does the time). Measured on that
+// render against the front-most strand's direction (dataset/pairs_test.cc): 1 iteration, C ≥ 0.5
+// on 73 % of the mask instead of 39 %, and within 5° on 56 % of those instead of 42 % (even,
+// 3 iterations). Feeding V back helps the rectified responses (it fills the stripes) but not the
+// energy, whose V has no stripes to fill: use iterations = 1 with quadrature.
+//
 // Sub-bin refinement (refine_peak, on by default; an addition to the authors' method): a parabola
 // through the raw responses of bins m−1, m, m+1 (circular) moves θ* by at most half a bin; it
 // removes the quantisation error of π/(2N) (2.8° for N = 32). With refine_peak = false θ* = θ_m
@@ -83,6 +95,10 @@ struct OrientOptions {
   double wavelength = 4.0;
   // Phase of the cosine, radians (0 = even, symmetric kernel).
   double phase = 0.0;
+  // Quadrature (phase-invariant) responses: F_i = sqrt(even_i² + odd_i²) of the kernels of phase and
+  // phase + π/2 (the local energy), instead of the authors' rectified F_i = max(0, even_i). See the
+  // header comment; off by default because the shipped model was trained on the authors' maps.
+  bool quadrature = false;
   // DoG pre-filter: fine and coarse Gaussian σ in pixels (0 < fine < coarse).
   double dog_sigma_fine = 0.4;
   double dog_sigma_coarse = 10.0;

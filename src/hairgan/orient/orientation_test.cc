@@ -164,6 +164,78 @@ TEST(Orientation, SyntheticStrandsAreFollowedWithinFiveDegrees) {
 
 // Tiling (tile boundaries every 48 px vs one tile) and the low-rank basis (vs the exact kernels)
 // must not change the result.
+// One pass over a grating: the rectified even response max(0, even ⋆ I) is 0 a quarter period beside
+// each ridge, so its confidence is striped; the quadrature energy is not.
+TEST(Orientation, QuadratureEnergyIsConfidentAcrossTheWholeGrating) {
+  Rng rng(12);
+  const int size = 128, border = 20;
+  const double theta = 37.1 * kDeg;
+  const std::vector<float> grey = testing_images::Grating(size, theta, 4.5, 0.08, rng);
+  OrientOptions even;
+  even.iterations = 1;
+  OrientOptions quadrature = even;
+  quadrature.quadrature = true;
+  double share[2] = {0, 0}, error[2] = {0, 0};
+  for (int q = 0; q < 2; ++q) {
+    const OrientationField field =
+        EstimateOrientation(q ? quadrature : even, size, size, grey);
+    int confident = 0, all = 0;
+    for (int v = border; v < size - border; ++v) {
+      for (int u = border; u < size - border; ++u) {
+        const size_t i = static_cast<size_t>(v) * size + u;
+        ++all;
+        if (field.confidence[i] < 0.5f) continue;
+        ++confident;
+        error[q] += UndirectedAngleDifference(field.angle[i], theta);
+      }
+    }
+    share[q] = double(confident) / all;
+    error[q] /= std::max(1, confident) * kDeg;
+  }
+  std::printf(
+      "grating 37.1 deg, 1 iteration: confident share %.3f (even) vs %.3f (quadrature), mean "
+      "error %.3f vs %.3f deg\n",
+      share[0], share[1], error[0], error[1]);
+  EXPECT_LT(share[0], 0.8);
+  EXPECT_GT(share[1], 0.95);
+  EXPECT_LT(error[1], 1.0);
+}
+
+TEST(Orientation, QuadratureLowRankBankAgreesWithTheExactKernels) {
+  Rng rng(13);
+  const int size = 160;
+  const testing_images::StrandImage strands = testing_images::ConcentricStrands(size, rng);
+  OrientOptions exact;
+  exact.quadrature = true;
+  exact.iterations = 1;
+  exact.basis_tolerance = 0;
+  exact.tile_size = 180;
+  OrientOptions low_rank = exact;
+  low_rank.basis_tolerance = OrientOptions().basis_tolerance;
+  low_rank.tile_size = 64;
+  const OrientationField a = EstimateOrientation(exact, size, size, strands.grey);
+  const OrientationField b = EstimateOrientation(low_rank, size, size, strands.grey);
+  int confident = 0, differ = 0, confidence_differs = 0;
+  double worst_confidence = 0;
+  for (size_t i = 0; i < a.angle.size(); ++i) {
+    const double d = std::fabs(a.confidence[i] - b.confidence[i]);
+    worst_confidence = std::max(worst_confidence, d);
+    confidence_differs += d > 0.002;
+    if (!strands.mask[i] || a.confidence[i] < 0.3f) continue;
+    ++confident;
+    differ += UndirectedAngleDifference(a.angle[i], b.angle[i]) > 0.2 * kDeg;
+  }
+  std::printf(
+      "quadrature, low rank and tiled: %d of %d confident pixels differ by > 0.2 deg; confidence "
+      "differs by > 0.002 on %d pixels, at most by %.5f\n",
+      differ, confident, confidence_differs, worst_confidence);
+  EXPECT_GT(confident, 1000);
+  EXPECT_LE(differ, confident / 200);
+  // The truncated basis moves the energy of a few near-zero responses (measured: 0.014 at worst).
+  EXPECT_LE(confidence_differs, static_cast<int>(a.angle.size()) / 1000);
+  EXPECT_LT(worst_confidence, 0.03);
+}
+
 TEST(Orientation, TilingAndLowRankBasisAgreeWithTheExactSingleTileBank) {
   Rng rng(9);
   const int size = 160;

@@ -168,6 +168,15 @@ void Trainer::SaveCheckpoint(const std::string& path) const {
   });
 }
 
+namespace {
+
+void SetLearningRate(torch::optim::Adam& optimizer, double lr) {
+  for (torch::optim::OptimizerParamGroup& group : optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+}  // namespace
+
 void Trainer::LoadCheckpoint(const std::string& path) {
   torch::serialize::InputArchive archive, g, d, og, od;
   try {
@@ -191,6 +200,10 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   discriminator_->load(d);
   optimizer_g_->load(og);
   optimizer_d_->load(od);
+  // The rates are the options' (a run may be resumed with lower ones to fine-tune); Adam's moments
+  // and step counts are the checkpoint's.
+  SetLearningRate(*optimizer_g_, options_.lr_g);
+  SetLearningRate(*optimizer_d_, options_.lr_d);
   torch::Tensor step;
   archive.read("step", step);
   step_ = step.item<int64_t>();

@@ -107,7 +107,8 @@ struct TrainSummary {
 // The whole run: loads train (and val) samples of `data_dir`, writes into `run_dir` (logs,
 // checkpoints, model.pt = the newest generator, best_model.pt = the generator of the best validation
 // IoU so far, options.json); `resume` continues from the newest checkpoint there (and keeps the
-// best validation IoU of best_model.pt).
+// best validation IoU of best_model.pt) with the learning rates of `options` (equal to the
+// checkpoint's run, it continues exactly; lower, it fine-tunes).
 TrainSummary RunTraining(const TrainOptions& options, const std::string& data_dir,
                          const std::string& run_dir, bool resume,
                          std::shared_ptr<const SampleSource> train_source = nullptr,

@@ -104,6 +104,43 @@ TEST(Trainer, ResumeContinuesBitExactly) {
   SetThreadCount(0);
 }
 
+// A resumed trainer takes its learning rates from its options, not from the checkpoint: a run may
+// be resumed with lower rates to fine-tune.
+TEST(Trainer, ResumeAppliesTheOptionsLearningRates) {
+  at::set_num_threads(ThreadCount());
+  const fs::path path = fs::temp_directory_path() / "hairgan_lr_resume_test.pt";
+  auto source = std::make_shared<BlobSource>();
+  const Batch batch = LoadBatch(*source, {0, 1}, 0);
+  TrainOptions o = TinyTestOptions();
+  o.lr_g = 1e-3;
+  {
+    Trainer trainer(o);
+    trainer.Step(batch);
+    trainer.SaveCheckpoint(path.string());
+  }
+  auto change_after_one_step = [&](double lr_g) {
+    TrainOptions resumed = o;
+    resumed.lr_g = lr_g;
+    Trainer trainer(resumed);
+    trainer.LoadCheckpoint(path.string());
+    std::vector<torch::Tensor> before;
+    for (const torch::Tensor& p : trainer.generator()->parameters()) before.push_back(p.clone());
+    trainer.Step(batch);
+    double change = 0;
+    const std::vector<torch::Tensor> after = trainer.generator()->parameters();
+    for (size_t i = 0; i < after.size(); ++i)
+      change = std::max(change, (after[i] - before[i]).abs().max().item<double>());
+    return change;
+  };
+  const double same = change_after_one_step(1e-3), lowered = change_after_one_step(1e-6);
+  std::printf("largest generator parameter change of one resumed step: %.3g (lr 1e-3), %.3g (1e-6)\n",
+              same, lowered);
+  // Adam moves each parameter by about lr per step.
+  EXPECT_GT(same, 3e-4);
+  EXPECT_LT(lowered, 3e-6);
+  fs::remove(path);
+}
+
 // best_model.pt holds the generator of the best validation IoU, also across a resume.
 TEST(Trainer, KeepsTheBestValidatedGenerator) {
   at::set_num_threads(ThreadCount());

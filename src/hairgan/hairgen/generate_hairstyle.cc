@@ -257,11 +257,12 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     const double h = std::min(step, plan.length - s);
     dir = SafeNormalized(dir + h * bend * (gravity - gravity.dot(dir) * dir), gravity);
     Vec3 next = pos + h * dir;
-    // The offset from the scalp builds up over a length of 4× itself (at least 3 cm), so hair
-    // leaves the scalp at a shallow angle (about 14°) instead of standing up where the layers over
-    // the upper head are thick.
+    // The offset from the scalp builds up over a length of 2× itself (at least 3 cm), so hair
+    // leaves the scalp at about 27° instead of standing up where the layers over the upper head are
+    // thick (4× flattened the hair so much that a bob at the tiny preset lost a third of its
+    // reconstructed silhouette, pipeline/reconstruct_test.cc).
     const double margin = 0.002 + (plan.margin - 0.002) *
-                                      SmoothStep(0, std::max(0.03, 4 * plan.margin), s + h);
+                                      SmoothStep(0, std::max(0.03, 2 * plan.margin), s + h);
     bool contact = false;
     const double sd = bust.SignedDistance(next);
     next = Collide(bust, f, next, margin, &contact);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -243,6 +245,12 @@ TEST(GenerateHairstyle, FamilyStatisticsNearUscTable) {
     const StrandStatistics s = ComputeStrandStatistics(all);
     const StrandStatistics t = UscClassStatistics(static_cast<Family>(f));
     const std::string name = FamilyName(static_cast<Family>(f));
+    std::printf(
+        "%-16s length cm %.1f/%.1f/%.1f vs %.0f/%.0f/%.0f, tip y %.2f/%.2f/%.2f vs "
+        "%.2f/%.2f/%.2f, |x| p90 %.1f vs %.1f cm\n",
+        name.c_str(), s.length_cm[0], s.length_cm[1], s.length_cm[2], t.length_cm[0],
+        t.length_cm[1], t.length_cm[2], s.tip_y[0], s.tip_y[1], s.tip_y[2], t.tip_y[0], t.tip_y[1],
+        t.tip_y[2], s.abs_x_p90_cm, t.abs_x_p90_cm);
     // The table's p10–p90 range widened by a quarter of its width on each side.
     const double dl = 0.25 * (t.length_cm[2] - t.length_cm[0]),
                  dy = 0.25 * (t.tip_y[2] - t.tip_y[0]);

@@ -153,10 +153,12 @@ HairstyleParams RandomHairstyleParams(Family family, Rng& rng) {
       p.clump_strength = rng.Uniform(0.1, 0.35);
       break;
     case Family::kShortLayered:
-      p.length_top = rng.Uniform(0.15, 0.23);
-      p.length_nape = rng.Uniform(0.5, 0.85);
-      p.length_side = rng.Uniform(0.55, 0.9);
-      p.cut_y = rng.Bernoulli(0.5) ? rng.Uniform(1.60, 1.66) : 0;
+      // Longer on top, short at the sides and the nape (ears half or fully shown): before session
+      // 4 the sides were 55–90 % of the top and the cut read as a rounded bob.
+      p.length_top = rng.Uniform(0.13, 0.21);
+      p.length_nape = rng.Uniform(0.35, 0.7);
+      p.length_side = rng.Uniform(0.35, 0.65);
+      p.cut_y = rng.Bernoulli(0.3) ? rng.Uniform(1.62, 1.68) : 0;
       p.fringe_length = rng.Uniform(0.05, 0.1);
       p.lift = rng.Uniform(0.15, 0.45);
       p.volume = rng.Uniform(0.01, 0.028);

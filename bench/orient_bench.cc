@@ -59,8 +59,8 @@ std::vector<uint8_t> HairArcMask(int size) {
 
 // BM_EstimateOrientationMasked/S/iterations/restrict/quadrature: with the hair-arc mask; restrict =
 // 0 computes every tile (the baseline), 1 skips the tiles far from the mask
-// (OrientOptions::restrict_to_mask); quadrature = 1 uses the even + odd energy (with 1 iteration, as
-// recommended, against the default's 3).
+// (OrientOptions::restrict_to_mask); quadrature = 1 uses the even + odd energy (with 1 iteration,
+// as recommended, against the default's 3).
 void BM_EstimateOrientationMasked(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
   hairgan::OrientOptions options;

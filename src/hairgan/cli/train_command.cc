@@ -26,8 +26,9 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--iterations", o->iterations, "Total generator steps of the run")->capture_default_str();
   cmd->add_option("--batch", o->batch_size, "Samples per step (per process)")->capture_default_str();
   cmd->add_option("--device", o->device, "cpu or cuda")->capture_default_str();
-  cmd->add_flag("--resume", *resume, "Continue from the newest checkpoint in the run folder (with the --lr-d/--lr-g given "
-                "now: lower ones fine-tune)");
+  cmd->add_flag("--resume", *resume,
+                "Continue from the newest checkpoint in the run folder (with the --lr-d/--lr-g "
+                "given now: lower ones fine-tune)");
   cmd->add_option("--lr-d", o->lr_d, "Critic learning rate (Adam)")->capture_default_str();
   cmd->add_option("--lr-g", o->lr_g, "Generator learning rate (Adam)")->capture_default_str();
   cmd->add_option("--lambda-gp", o->losses.lambda_gp, "Gradient-penalty weight")->capture_default_str();

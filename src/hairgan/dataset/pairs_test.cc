@@ -113,7 +113,8 @@ AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
   std::printf(
       "rendered long straight, q = %.2f, %d iterations%s: %d of %d mask pixels confident (%.3f), "
       "within 5° %.3f, within 10° %.3f\n",
-      oo.normalize_quantile, oo.iterations, oo.quadrature ? ", quadrature" : "", confident, in_mask, a.coverage, a.within5, a.within10);
+      oo.normalize_quantile, oo.iterations, oo.quadrature ? ", quadrature" : "", confident, in_mask,
+      a.coverage, a.within5, a.within10);
   return a;
 }
 

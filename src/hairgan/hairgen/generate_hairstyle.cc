@@ -261,8 +261,8 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     // leaves the scalp at about 27° instead of standing up where the layers over the upper head are
     // thick (4× flattened the hair so much that a bob at the tiny preset lost a third of its
     // reconstructed silhouette, pipeline/reconstruct_test.cc).
-    const double margin = 0.002 + (plan.margin - 0.002) *
-                                      SmoothStep(0, std::max(0.03, 2 * plan.margin), s + h);
+    const double margin =
+        0.002 + (plan.margin - 0.002) * SmoothStep(0, std::max(0.03, 2 * plan.margin), s + h);
     bool contact = false;
     const double sd = bust.SignedDistance(next);
     next = Collide(bust, f, next, margin, &contact);

@@ -193,10 +193,9 @@ std::shared_ptr<const FilterBank> CachedBank(const OrientOptions& options, int s
   static std::mutex mutex;
   static std::list<std::pair<std::string, std::shared_ptr<const FilterBank>>> cache;
   char key[256];
-  std::snprintf(key, sizeof(key), "%d %d %.17g %.17g %.17g %.17g %.17g %d %d",
-                options.orientations, options.kernel_size, options.sigma_x, options.sigma_y,
-                options.wavelength, options.phase, options.basis_tolerance, size,
-                options.quadrature ? 1 : 0);
+  std::snprintf(key, sizeof(key), "%d %d %.17g %.17g %.17g %.17g %.17g %d %d", options.orientations,
+                options.kernel_size, options.sigma_x, options.sigma_y, options.wavelength,
+                options.phase, options.basis_tolerance, size, options.quadrature ? 1 : 0);
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (auto it = cache.begin(); it != cache.end(); ++it) {
@@ -278,7 +277,8 @@ void OrientationPass(const OrientOptions& options, const Tiling& tiling, const F
             float* __restrict out = &energy[static_cast<size_t>(i) * tiling.valid];
             const float* __restrict even = rows[i];
             const float* __restrict odd = rows[n + i];
-            for (int u = 0; u < valid_w; ++u) out[u] = std::sqrt(even[u] * even[u] + odd[u] * odd[u]);
+            for (int u = 0; u < valid_w; ++u)
+              out[u] = std::sqrt(even[u] * even[u] + odd[u] * odd[u]);
             rows[i] = out;
           }
         }

@@ -95,9 +95,9 @@ struct OrientOptions {
   double wavelength = 4.0;
   // Phase of the cosine, radians (0 = even, symmetric kernel).
   double phase = 0.0;
-  // Quadrature (phase-invariant) responses: F_i = sqrt(even_i² + odd_i²) of the kernels of phase and
-  // phase + π/2 (the local energy), instead of the authors' rectified F_i = max(0, even_i). See the
-  // header comment; off by default because the shipped model was trained on the authors' maps.
+  // Quadrature (phase-invariant) responses: F_i = sqrt(even_i² + odd_i²) of the kernels of phase
+  // and phase + π/2 (the local energy), instead of the authors' rectified F_i = max(0, even_i). See
+  // the header comment; off by default because the shipped model was trained on the authors' maps.
   bool quadrature = false;
   // DoG pre-filter: fine and coarse Gaussian σ in pixels (0 < fine < coarse).
   double dog_sigma_fine = 0.4;

@@ -162,10 +162,8 @@ TEST(Orientation, SyntheticStrandsAreFollowedWithinFiveDegrees) {
   EXPECT_GE(good, 0.9 * confident);
 }
 
-// Tiling (tile boundaries every 48 px vs one tile) and the low-rank basis (vs the exact kernels)
-// must not change the result.
-// One pass over a grating: the rectified even response max(0, even ⋆ I) is 0 a quarter period beside
-// each ridge, so its confidence is striped; the quadrature energy is not.
+// One pass over a grating: the rectified even response max(0, even ⋆ I) is 0 a quarter period
+// beside each ridge, so its confidence is striped; the quadrature energy is not.
 TEST(Orientation, QuadratureEnergyIsConfidentAcrossTheWholeGrating) {
   Rng rng(12);
   const int size = 128, border = 20;
@@ -177,8 +175,7 @@ TEST(Orientation, QuadratureEnergyIsConfidentAcrossTheWholeGrating) {
   quadrature.quadrature = true;
   double share[2] = {0, 0}, error[2] = {0, 0};
   for (int q = 0; q < 2; ++q) {
-    const OrientationField field =
-        EstimateOrientation(q ? quadrature : even, size, size, grey);
+    const OrientationField field = EstimateOrientation(q ? quadrature : even, size, size, grey);
     int confident = 0, all = 0;
     for (int v = border; v < size - border; ++v) {
       for (int u = border; u < size - border; ++u) {
@@ -236,6 +233,8 @@ TEST(Orientation, QuadratureLowRankBankAgreesWithTheExactKernels) {
   EXPECT_LT(worst_confidence, 0.03);
 }
 
+// Tiling (tile boundaries every 48 px vs one tile) and the low-rank basis (vs the exact kernels)
+// must not change the result.
 TEST(Orientation, TilingAndLowRankBasisAgreeWithTheExactSingleTileBank) {
   Rng rng(9);
   const int size = 160;

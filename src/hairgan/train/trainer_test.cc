@@ -1,12 +1,12 @@
 #include "hairgan/train/trainer.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/threads.h"
@@ -30,11 +30,13 @@ class BlobSource : public SampleSource {
     *y = Volume(3, p.depth, p.height, p.width);
     *x = Maps(4, p.image_size, p.image_size);
     const double cx = i == 0 ? 6 : 10, cy = i == 0 ? 5 : 9, cz = 6;
-    const Eigen::Vector3f dir = i == 0 ? Eigen::Vector3f(0, -1, 0) : Eigen::Vector3f(0.6f, 0, -0.8f);
+    const Eigen::Vector3f dir =
+        i == 0 ? Eigen::Vector3f(0, -1, 0) : Eigen::Vector3f(0.6f, 0, -0.8f);
     for (int d = 0; d < p.depth; ++d)
       for (int h = 0; h < p.height; ++h)
         for (int w = 0; w < p.width; ++w) {
-          const double r = std::pow((w - cx) / 4.5, 2) + std::pow((h - cy) / 4.0, 2) + std::pow((d - cz) / 3.5, 2);
+          const double r = std::pow((w - cx) / 4.5, 2) + std::pow((h - cy) / 4.0, 2) +
+                           std::pow((d - cz) / 3.5, 2);
           if (r > 1) continue;
           for (int c = 0; c < 3; ++c) y->at(c, d, h, w) = dir[c];
           for (int v = h * 8; v < h * 8 + 8; ++v)
@@ -133,8 +135,9 @@ TEST(Trainer, ResumeAppliesTheOptionsLearningRates) {
     return change;
   };
   const double same = change_after_one_step(1e-3), lowered = change_after_one_step(1e-6);
-  std::printf("largest generator parameter change of one resumed step: %.3g (lr 1e-3), %.3g (1e-6)\n",
-              same, lowered);
+  std::printf(
+      "largest generator parameter change of one resumed step: %.3g (lr 1e-3), %.3g (1e-6)\n", same,
+      lowered);
   // Adam moves each parameter by about lr per step.
   EXPECT_GT(same, 3e-4);
   EXPECT_LT(lowered, 3e-6);

@@ -79,6 +79,28 @@ TEST(Orientation, GratingsAtTwentyAnglesAreFoundWithinTwoDegrees) {
   EXPECT_LT(filled_total / 20, 2.0);
 }
 
+// Share of the pixels at least `border` from the edge of a size² field whose confidence is ≥ 0.5,
+// and the mean undirected error (degrees) of those against `theta`.
+struct ConfidentAccuracy {
+  double share = 0, mean_error_deg = 0;
+};
+
+ConfidentAccuracy AccuracyOnConfidentPixels(const OrientationField& field, int size, int border,
+                                            double theta) {
+  double error = 0;
+  int confident = 0, all = 0;
+  for (int v = border; v < size - border; ++v) {
+    for (int u = border; u < size - border; ++u) {
+      const size_t i = static_cast<size_t>(v) * size + u;
+      ++all;
+      if (field.confidence[i] < 0.5f) continue;
+      error += UndirectedAngleDifference(field.angle[i], theta);
+      ++confident;
+    }
+  }
+  return {double(confident) / all, error / std::max(1, confident) / kDeg};
+}
+
 TEST(Orientation, UnweightedErrorOnConfidentGratingPixelsIsSmall) {
   OrientOptions options;
   Rng rng(8);
@@ -86,21 +108,11 @@ TEST(Orientation, UnweightedErrorOnConfidentGratingPixelsIsSmall) {
   const double theta = 63.7 * kDeg;
   const std::vector<float> grey = testing_images::Grating(size, theta, 4.5, 0.08, rng);
   const OrientationField field = EstimateOrientation(options, size, size, grey);
-  double error = 0;
-  int count = 0, all = 0;
-  for (int v = border; v < size - border; ++v) {
-    for (int u = border; u < size - border; ++u) {
-      const size_t i = static_cast<size_t>(v) * size + u;
-      ++all;
-      if (field.confidence[i] < 0.5f) continue;
-      error += UndirectedAngleDifference(field.angle[i], theta);
-      ++count;
-    }
-  }
-  std::printf("grating 63.7 deg: %d of %d pixels with confidence >= 0.5, mean error %.3f deg\n",
-              count, all, error / count / kDeg);
-  EXPECT_GT(count, all / 4);
-  EXPECT_LT(error / count / kDeg, 2.0);
+  const ConfidentAccuracy a = AccuracyOnConfidentPixels(field, size, border, theta);
+  std::printf("grating 63.7 deg: %.3f of the pixels with confidence >= 0.5, mean error %.3f deg\n",
+              a.share, a.mean_error_deg);
+  EXPECT_GT(a.share, 0.25);
+  EXPECT_LT(a.mean_error_deg, 2.0);
 }
 
 TEST(Orientation, ConfidenceIsHigherOnGratingThanOnWhiteNoise) {
@@ -173,29 +185,17 @@ TEST(Orientation, QuadratureEnergyIsConfidentAcrossTheWholeGrating) {
   even.iterations = 1;
   OrientOptions quadrature = even;
   quadrature.quadrature = true;
-  double share[2] = {0, 0}, error[2] = {0, 0};
-  for (int q = 0; q < 2; ++q) {
-    const OrientationField field = EstimateOrientation(q ? quadrature : even, size, size, grey);
-    int confident = 0, all = 0;
-    for (int v = border; v < size - border; ++v) {
-      for (int u = border; u < size - border; ++u) {
-        const size_t i = static_cast<size_t>(v) * size + u;
-        ++all;
-        if (field.confidence[i] < 0.5f) continue;
-        ++confident;
-        error[q] += UndirectedAngleDifference(field.angle[i], theta);
-      }
-    }
-    share[q] = double(confident) / all;
-    error[q] /= std::max(1, confident) * kDeg;
-  }
+  const ConfidentAccuracy a =
+      AccuracyOnConfidentPixels(EstimateOrientation(even, size, size, grey), size, border, theta);
+  const ConfidentAccuracy b = AccuracyOnConfidentPixels(
+      EstimateOrientation(quadrature, size, size, grey), size, border, theta);
   std::printf(
       "grating 37.1 deg, 1 iteration: confident share %.3f (even) vs %.3f (quadrature), mean "
       "error %.3f vs %.3f deg\n",
-      share[0], share[1], error[0], error[1]);
-  EXPECT_LT(share[0], 0.8);
-  EXPECT_GT(share[1], 0.95);
-  EXPECT_LT(error[1], 1.0);
+      a.share, b.share, a.mean_error_deg, b.mean_error_deg);
+  EXPECT_LT(a.share, 0.8);
+  EXPECT_GT(b.share, 0.95);
+  EXPECT_LT(b.mean_error_deg, 1.0);
 }
 
 TEST(Orientation, QuadratureLowRankBankAgreesWithTheExactKernels) {

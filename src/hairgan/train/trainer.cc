@@ -201,7 +201,9 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   optimizer_g_->load(og);
   optimizer_d_->load(od);
   // The rates are the options' (a run may be resumed with lower ones to fine-tune); Adam's moments
-  // and step counts are the checkpoint's.
+  // and step counts are the checkpoint's. libtorch 1.13's Optimizer::load already keeps the
+  // constructed options (it reads the saved ones only to match the state); setting them here keeps
+  // that true with a libtorch whose load restores the saved options.
   SetLearningRate(*optimizer_g_, options_.lr_g);
   SetLearningRate(*optimizer_d_, options_.lr_d);
   torch::Tensor step;

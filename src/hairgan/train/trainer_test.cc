@@ -107,7 +107,8 @@ TEST(Trainer, ResumeContinuesBitExactly) {
 }
 
 // A resumed trainer takes its learning rates from its options, not from the checkpoint: a run may
-// be resumed with lower rates to fine-tune.
+// be resumed with lower rates to fine-tune. (Debian's libtorch 1.13 does this by itself; the test
+// guards it for libtorch versions whose optimiser load restores the saved rates.)
 TEST(Trainer, ResumeAppliesTheOptionsLearningRates) {
   at::set_num_threads(ThreadCount());
   const fs::path path = fs::temp_directory_path() / "hairgan_lr_resume_test.pt";

@@ -88,13 +88,14 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
 // docs/orient.md).
 struct AccuracyAtConfidence {
   double coverage = 0, within5 = 0, within10 = 0;  // share of mask with C ≥ 0.5; accuracy there
+  double seen_within5 = 0;  // within 5° of the render's seen orientation (all the hair seen)
 };
 
 AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
                                              const std::vector<uint8_t>& mask,
                                              const OrientOptions& oo) {
   const OrientationField f = EstimateOrientation(oo, r.color, mask);
-  int in_mask = 0, confident = 0, good = 0, good10 = 0;
+  int in_mask = 0, confident = 0, good = 0, good10 = 0, good_seen = 0;
   for (size_t i = 0; i < mask.size(); ++i) {
     const double dx = r.direction.pixels[2 * i], dy = r.direction.pixels[2 * i + 1];
     if (!mask[i] || (dx == 0 && dy == 0)) continue;
@@ -104,17 +105,22 @@ AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
     const double error = UndirectedAngleDifference(f.angle[i], std::atan2(dy, dx));
     good += error < 5.0 * M_PI / 180;
     good10 += error < 10.0 * M_PI / 180;
+    const double seen =
+        0.5 * std::atan2(r.seen_orientation.pixels[2 * i + 1], r.seen_orientation.pixels[2 * i]);
+    good_seen +=
+        UndirectedAngleDifference(f.angle[i], seen < 0 ? seen + M_PI : seen) < 5.0 * M_PI / 180;
   }
   EXPECT_GT(confident, 500);
   AccuracyAtConfidence a;
   a.coverage = double(confident) / std::max(1, in_mask);
   a.within5 = double(good) / std::max(1, confident);
   a.within10 = double(good10) / std::max(1, confident);
+  a.seen_within5 = double(good_seen) / std::max(1, confident);
   std::printf(
-      "rendered long straight, q = %.2f, %d iterations%s: %d of %d mask pixels confident (%.3f), "
-      "within 5° %.3f, within 10° %.3f\n",
-      oo.normalize_quantile, oo.iterations, oo.quadrature ? ", quadrature" : "", confident, in_mask,
-      a.coverage, a.within5, a.within10);
+      "rendered long straight, q = %.2f, %d iterations%s, mask fill %.0f px: %d of %d mask pixels "
+      "confident (%.3f), within 5° %.3f (of the seen orientation %.3f), within 10° %.3f\n",
+      oo.normalize_quantile, oo.iterations, oo.quadrature ? ", quadrature" : "", oo.mask_fill_sigma,
+      confident, in_mask, a.coverage, a.within5, a.seen_within5, a.within10);
   return a;
 }
 
@@ -135,7 +141,10 @@ TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
   quadrature_options.quadrature = true;
   const AccuracyAtConfidence by_max = MeasureRenderedAccuracy(r, mask, by_max_options);
   const AccuracyAtConfidence by_default = MeasureRenderedAccuracy(r, mask, defaults);
+  OrientOptions filled_options = quadrature_options;
+  filled_options.mask_fill_sigma = 4.0;
   const AccuracyAtConfidence quadrature = MeasureRenderedAccuracy(r, mask, quadrature_options);
+  const AccuracyAtConfidence filled = MeasureRenderedAccuracy(r, mask, filled_options);
   EXPECT_GE(by_max.within5, 0.62);
   EXPECT_GE(by_max.within10, 0.77);
   EXPECT_LT(by_max.coverage, 0.12);  // the sparse confidence that q < 1 fixes
@@ -146,6 +155,10 @@ TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
   EXPECT_GE(quadrature.coverage, 0.65);
   EXPECT_GE(quadrature.within5, 0.52);
   EXPECT_GE(quadrature.within10, 0.67);
+  // Filling outside the mask: the outline against the face and shoulders no longer responds.
+  EXPECT_GE(filled.coverage, quadrature.coverage + 0.05);
+  EXPECT_GE(filled.within5, 0.52);
+  EXPECT_GE(filled.seen_within5, filled.within5);
 }
 
 std::vector<uint8_t> Bytes(const fs::path& p) { return ReadFileBytes(p.string()); }

@@ -346,6 +346,8 @@ void OrientOptions::Check() const {
                 "orient: kernel_size must be odd in [3, 63], got " + std::to_string(kernel_size));
   CheckArgument(sigma_x > 0 && sigma_y > 0, "orient: sigma_x and sigma_y must be > 0");
   CheckArgument(wavelength > 0, "orient: wavelength must be > 0");
+  CheckArgument(mask_fill_sigma >= 0 && mask_fill_sigma <= 100,
+                "orient: mask_fill_sigma must lie in [0, 100] pixels");
   CheckArgument(dog_sigma_fine > 0 && dog_sigma_coarse > dog_sigma_fine,
                 "orient: need 0 < dog_sigma_fine < dog_sigma_coarse");
   CheckArgument(iterations >= 1 && iterations <= 10,
@@ -415,6 +417,33 @@ float VarianceQuantile(const std::vector<float>& variance, const std::vector<uin
   return values[rank];
 }
 
+// grey inside the mask; outside, Gauss_σ(grey·M) / Gauss_σ(M) where that weight is above 1e-3,
+// else the mean grey of the mask (M = the mask as 0/1).
+std::vector<float> FillOutsideMask(int width, int height, const std::vector<float>& grey,
+                                   const std::vector<uint8_t>& mask, double sigma) {
+  const size_t pixels = grey.size();
+  cv::Mat weight(height, width, CV_32F), weighted(height, width, CV_32F);
+  double sum = 0;
+  size_t count = 0;
+  for (size_t i = 0; i < pixels; ++i) {
+    const bool in = mask[i] != 0;
+    weight.ptr<float>()[i] = in ? 1.0f : 0.0f;
+    weighted.ptr<float>()[i] = in ? grey[i] : 0.0f;
+    sum += in ? grey[i] : 0.0;
+    count += in;
+  }
+  const float mean = count > 0 ? static_cast<float>(sum / count) : 0.0f;
+  cv::GaussianBlur(weight, weight, cv::Size(0, 0), sigma, 0, cv::BORDER_REFLECT_101);
+  cv::GaussianBlur(weighted, weighted, cv::Size(0, 0), sigma, 0, cv::BORDER_REFLECT_101);
+  std::vector<float> out(grey);
+  for (size_t i = 0; i < pixels; ++i) {
+    if (mask[i]) continue;
+    const float w = weight.ptr<float>()[i];
+    out[i] = w > 1e-3f ? weighted.ptr<float>()[i] / w : mean;
+  }
+  return out;
+}
+
 }  // namespace
 
 OrientationField EstimateOrientation(const OrientOptions& options, const Image& image,
@@ -438,8 +467,16 @@ OrientationField EstimateOrientation(const OrientOptions& options, int width, in
                     " values, expected " + std::to_string(pixels));
   const int k = options.kernel_size;
 
+  // Outside the mask, the hair's own local mean (normalised convolution), so that edges where
+  // the hair meets skin, clothes or background do not respond.
+  std::vector<float> filled;
+  const float* source = grey.data();
+  if (options.mask_fill_sigma > 0 && !mask.empty()) {
+    filled = FillOutsideMask(width, height, grey, mask, options.mask_fill_sigma);
+    source = filled.data();
+  }
   // DoG pre-filter.
-  cv::Mat grey_mat(height, width, CV_32F, const_cast<float*>(grey.data()));
+  cv::Mat grey_mat(height, width, CV_32F, const_cast<float*>(source));
   cv::Mat fine, coarse;
   cv::GaussianBlur(grey_mat, fine, cv::Size(0, 0), options.dog_sigma_fine, 0,
                    cv::BORDER_REFLECT_101);

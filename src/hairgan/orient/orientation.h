@@ -2,7 +2,10 @@
 // 2012).
 //
 // Pipeline of EstimateOrientation, for an image of W × H pixels:
-//   1. grey = luminance 0.299 R + 0.587 G + 0.114 B (RGB order, values in [0, 1]);
+//   1. grey = luminance 0.299 R + 0.587 G + 0.114 B (RGB order, values in [0, 1]); with a mask and
+//      mask_fill_sigma > 0, grey outside the mask ← Gauss_σ(grey·M) / Gauss_σ(M) (an addition to
+//      the authors' method: the hair's outline against skin or background then gives no response;
+//      measured in docs/orient.md);
 //   2. DoG pre-filter: I_0 = Gauss(grey, dog_sigma_fine) − Gauss(grey, dog_sigma_coarse);
 //   3. for k = 0 .. iterations−1:
 //        F_i = max(0, Gabor_i ⋆ I_k)  for the N orientations θ_i = π·i/N, i = 0 .. N−1;
@@ -63,8 +66,8 @@
 // 2N kernels (factored together, so r roughly doubles and so does the time). Measured on that
 // render against the front-most strand's direction (dataset/pairs_test.cc, session 4's hairgen):
 // 1 iteration, C ≥ 0.5 on 69 % of the mask instead of 42 %, and within 5° on 56 % of those instead
-// of 40 % (even, 3 iterations). Feeding V back helps the rectified responses (it fills the stripes) but not the
-// energy, whose V has no stripes to fill: use iterations = 1 with quadrature.
+// of 40 % (even, 3 iterations). Feeding V back helps the rectified responses (it fills the stripes)
+// but not the energy, whose V has no stripes to fill: use iterations = 1 with quadrature.
 //
 // Sub-bin refinement (refine_peak, on by default; an addition to the authors' method): a parabola
 // through the raw responses of bins m−1, m, m+1 (circular) moves θ* by at most half a bin; it
@@ -99,6 +102,11 @@ struct OrientOptions {
   // and phase + π/2 (the local energy), instead of the authors' rectified F_i = max(0, even_i). See
   // the header comment; off by default because the shipped model was trained on the authors' maps.
   bool quadrature = false;
+  // With a mask: before the DoG, pixels outside it are replaced by the local mean of the hair
+  // around them, Gauss_σ(grey·M) / Gauss_σ(M) with σ = mask_fill_sigma pixels (normalised
+  // convolution), so the outline where hair meets the face, shoulders or background gives no
+  // Gabor response of its own (see the header comment). 0 = off (the authors' method), [0, 100].
+  double mask_fill_sigma = 0.0;
   // DoG pre-filter: fine and coarse Gaussian σ in pixels (0 < fine < coarse).
   double dog_sigma_fine = 0.4;
   double dog_sigma_coarse = 10.0;

@@ -198,6 +198,49 @@ TEST(Orientation, QuadratureEnergyIsConfidentAcrossTheWholeGrating) {
   EXPECT_LT(b.mean_error_deg, 1.0);
 }
 
+// Dark hair of low contrast (a horizontal grating, the left half: the mask) meets a bright uniform
+// region (skin) along a vertical outline. Without filling, the outline's own edge response wins on
+// about half of the hair pixels next to it; with mask_fill_sigma the region outside is the hair's
+// local mean and they read the grating's 0°.
+TEST(Orientation, FillingOutsideTheMaskRemovesTheOutlineResponse) {
+  Rng rng(21);
+  const int size = 128, edge = 64;
+  std::vector<float> grey = testing_images::Grating(size, 0.0, 4.5, 0.05, rng);
+  std::vector<uint8_t> mask(grey.size(), 0);
+  for (int v = 0; v < size; ++v) {
+    for (int u = 0; u < size; ++u) {
+      float& g = grey[v * size + u];
+      if (u < edge) {
+        mask[v * size + u] = 1;
+        g = 0.2f + 0.25f * (g - 0.5f);  // dark hair of low contrast: amplitude 0.1
+      } else {
+        g = 0.9f;
+      }
+    }
+  }
+  OrientOptions plain;
+  plain.iterations = 1;
+  plain.quadrature = true;
+  OrientOptions filled = plain;
+  filled.mask_fill_sigma = 4.0;
+  auto near_edge_accuracy = [&](const OrientOptions& o) {
+    const OrientationField f = EstimateOrientation(o, size, size, grey, mask);
+    int total = 0, good = 0;
+    for (int v = 16; v < size - 16; ++v) {
+      for (int u = edge - 5; u < edge; ++u) {  // the 5 hair columns next to the outline
+        ++total;
+        good += UndirectedAngleDifference(f.angle[v * size + u], 0.0) < 5 * kDeg;
+      }
+    }
+    return double(good) / total;
+  };
+  const double without = near_edge_accuracy(plain), with = near_edge_accuracy(filled);
+  std::printf("hair next to a vertical outline: within 5 deg %.3f without fill, %.3f with\n",
+              without, with);
+  EXPECT_LT(without, 0.7);  // measured 0.52
+  EXPECT_GT(with, 0.95);
+}
+
 TEST(Orientation, QuadratureLowRankBankAgreesWithTheExactKernels) {
   Rng rng(13);
   const int size = 160;
@@ -335,6 +378,9 @@ TEST(Orientation, OptionsAndInputsAreChecked) {
   bad = OrientOptions();
   bad.confidence_low = 0.5;
   bad.confidence_high = 0.4;
+  EXPECT_THROW(bad.Check(), InvalidArgument);
+  bad = OrientOptions();
+  bad.mask_fill_sigma = -1;
   EXPECT_THROW(bad.Check(), InvalidArgument);
   std::vector<float> grey(100, 0.5f);
   EXPECT_THROW(EstimateOrientation(OrientOptions(), 10, 10, grey, std::vector<uint8_t>(99, 1)),

@@ -536,6 +536,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
   result.color = Image(s, s, 3);
   result.mask = Image(s, s, 1);
   result.direction = Image(s, s, 2);
+  result.seen_orientation = Image(s, s, 2);
   result.depth = Image(s, s, 1);
   result.bust_mask = Image(s, s, 1);
   const float z_min = static_cast<float>(ModelBox::Origin().z());
@@ -562,6 +563,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
     float bust_z[kTile * kTile];
     float strong_z[kTile * kTile], weak_z[kTile * kTile];
     float strong_dir[kTile * kTile][2], weak_dir[kTile * kTile][2];
+    float seen[kTile * kTile][2];  // composited doubled-angle vector (cos 2θ, sin 2θ)
     for (int y = 0; y < th; ++y) {
       for (int x = 0; x < tw; ++x) {
         const int l = y * kTile + x;
@@ -576,6 +578,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
         alpha[l] = 0;
         bust_z[l] = occlude && bust.Seen(g) ? bust.z[g] : kNoDepth;
         strong_z[l] = weak_z[l] = kNoDepth;
+        seen[l][0] = seen[l][1] = 0.0f;
       }
     }
     // Back to front: sort by mean depth (ties by piece index, so the order is deterministic).
@@ -601,6 +604,7 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
       const StripCoverage strip(std::abs(ex) * inv_len, std::abs(ey) * inv_len, half_width);
       // Unit growth direction in model axes (v grows downwards, y upwards).
       const float dx = ex * inv_len, dy = -ey * inv_len;
+      const float c2 = dx * dx - dy * dy, s2 = 2 * dx * dy;  // doubled angle
       // Depth darkening, once per piece (the front-depth grid is coarser than a piece).
       float shade = 1.0f;
       if (darken) {
@@ -633,6 +637,8 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
           color[l][1] += a * (pg - color[l][1]);
           color[l][2] += a * (pb - color[l][2]);
           alpha[l] += a * (1.0f - alpha[l]);
+          seen[l][0] += a * (c2 - seen[l][0]);
+          seen[l][1] += a * (s2 - seen[l][1]);
           if (dist <= strong_dist) {
             if (z > strong_z[l]) {
               strong_z[l] = z;
@@ -653,6 +659,8 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair,
         const int u = tx0 + x, v = ty0 + y;
         for (int k = 0; k < 3; ++k) result.color.at(u, v, k) = LinearToSrgb(color[l][k]);
         result.mask.at(u, v) = alpha[l];
+        result.seen_orientation.at(u, v, 0) = seen[l][0];
+        result.seen_orientation.at(u, v, 1) = seen[l][1];
         const size_t g = static_cast<size_t>(v) * s + u;
         result.bust_mask.at(u, v) = options.draw_bust && bust.Seen(g) ? 1.0f : 0.0f;
         const bool strong = strong_z[l] != kNoDepth;

@@ -99,6 +99,13 @@ struct RenderResult {
   // within max(half the line width, half a pixel) of the pixel centre; where only anti-aliasing
   // fringes touch the pixel, the front-most fringe. (0, 0) exactly where mask == 0.
   Image direction;
+  // 2 channels: the undirected orientation of all the hair SEEN at the pixel, as a doubled-angle
+  // vector (cos 2θ, sin 2θ) of the model-axes angle θ composited like the colour (each fragment's
+  // vector weighted by its visible share, coverage × the transmittance of the fragments in front
+  // of it; the background contributes (0, 0)). Its angle atan2(·)/2 is the mean orientation of
+  // what the picture shows, its length is ≤ the mask value (shorter where crossing strands
+  // disagree). (0, 0) where mask == 0.
+  Image seen_orientation;
   // 1 channel: depth of that same front-most fragment, (z − z_min) / D_box of the model box (nearer
   // is brighter, as the bust depth channel of DESIGN.md §3); 0 where mask == 0.
   Image depth;

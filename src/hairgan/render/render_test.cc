@@ -63,7 +63,7 @@ TEST(RenderStrands, StraightStrandAtManyAnglesLiesOnTheLineWithTheRightDirection
     ASSERT_EQ(r.direction.channels, 2);
     const Eigen::Vector2d a = camera.PointToPixel(root), b = camera.PointToPixel(tip);
     double total = 0;
-    int far_pixels = 0, bad_direction = 0, hair_pixels = 0;
+    int far_pixels = 0, bad_direction = 0, bad_seen = 0, hair_pixels = 0;
     for (int v = 0; v < s; ++v) {
       for (int u = 0; u < s; ++u) {
         const float m = r.mask.at(u, v);
@@ -80,10 +80,15 @@ TEST(RenderStrands, StraightStrandAtManyAnglesLiesOnTheLineWithTheRightDirection
         if (PixelToSegment(u, v, a, b) > 0.5 + std::sqrt(0.5) + 1e-4) ++far_pixels;
         const double err = std::acos(std::clamp(dx * d.x() + dy * d.y(), -1.0, 1.0)) / kDeg;
         if (err > 1.0 || std::abs(std::hypot(dx, dy) - 1.0) > 1e-5) ++bad_direction;
+        // One strand: the seen orientation is its doubled angle scaled by the coverage.
+        const float c2 = r.seen_orientation.at(u, v, 0), s2 = r.seen_orientation.at(u, v, 1);
+        const double doubled = std::remainder(std::atan2(s2, c2) - 2 * angle_deg * kDeg, 2 * M_PI);
+        if (std::abs(doubled) > 2 * kDeg || std::abs(std::hypot(c2, s2) - m) > 1e-5) ++bad_seen;
       }
     }
     EXPECT_EQ(far_pixels, 0);
     EXPECT_EQ(bad_direction, 0);
+    EXPECT_EQ(bad_seen, 0);
     // Exact area coverage integrates to width × length (1 px × segment length in px), up to the
     // ends (pieces are cut square at pixel centres).
     const double length_px = (b - a).norm();
@@ -126,7 +131,8 @@ TEST(RenderStrands, GrowthDirectionPointsFromRootToTipWithYUp) {
   EXPECT_NEAR(rr.direction.at(static_cast<int>(p.x()), static_cast<int>(p.y()), 0), 1.0f, 1e-6);
 }
 
-// Two crossing strands: the nearer one (larger z) wins the direction, depth and colour.
+// Two crossing strands: the nearer one (larger z) wins the direction, depth, colour and the seen
+// orientation.
 TEST(RenderStrands, DepthTestFrontStrandHidesTheOneBehind) {
   const int s = 128;
   const RenderOptions o = LineOptions(s);
@@ -156,6 +162,10 @@ TEST(RenderStrands, DepthTestFrontStrandHidesTheOneBehind) {
       const RenderResult r = RenderStrands(o, both);
       const RenderResult f = RenderStrands(o, front_only);
       EXPECT_NEAR(r.mask.at(u, v), 1.0f, 1e-6);
+      // The front strand covers the crossing pixel: it is all that is seen there, (cos 2θ, sin 2θ)
+      // = (1, 0) for the horizontal strand and (−1, 0) for the vertical one.
+      EXPECT_NEAR(r.seen_orientation.at(u, v, 0), horizontal_in_front ? 1.0f : -1.0f, 1e-4);
+      EXPECT_NEAR(r.seen_orientation.at(u, v, 1), 0.0f, 1e-4);
       if (horizontal_in_front) {
         EXPECT_NEAR(r.direction.at(u, v, 0), 1.0f, 1e-6);
         EXPECT_NEAR(r.direction.at(u, v, 1), 0.0f, 1e-6);

@@ -72,20 +72,18 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
 
 // The same Gabor code that runs on photos, on a rendered procedural hairstyle, against the
 // projected direction of the front-most strand. Issue 3 asks for ≥ 90 % of confident pixels within
-// 5°; measured (S = 512, 3k strands, 3 iterations, hairgen of session 4): with V normalised by its
-// maximum (q = 1, the authors' choice) only 2.8 % of the mask reaches C ≥ 0.5, and 67.1 % / 82.8 %
-// of those are within 5° / 10°; with the default q = 0.9, 41.9 % of the mask reaches C ≥ 0.5,
-// 40.1 % / 54.6 % of those within 5° / 10°. The errors are heavy-tailed (session 3's hairstyle,
-// q = 0.9: median 7.8°, 75th
-// percentile 21.6°, 90th 46°, no systematic offset: signed mean −0.07°). Neither other Gabor scales
-// (λ 3–6 px, σ_y up to 6 px: 41–46 % within 5°) nor a reference smoothed in doubled-angle space
-// (σ 1–3 px: 43–44 %, 47–51 % where it is coherent) reach the goal: where layers cross or flyaway
-// strands lie on top, the picture's dominant texture and the front-most strand disagree. Part of
-// the gap is the rectified even Gabor response itself: it is 0 a quarter period beside each strand,
-// so θ* and C are striped across the hair; the quadrature energy (OrientOptions::quadrature,
-// 1 iteration) has no stripes and measured 69.1 % of the mask confident, 56.4 % / 71.4 % of those
-// within 5° / 10°. The bounds below guard the measured levels; the 90 % goal is open (see
-// docs/orient.md).
+// 5°; measured (S = 512, 3k strands, session 5's hairgen), share of the mask with C ≥ 0.5 and
+// within 5° / 10° of those:
+//   q = 1 (V normalised by its maximum, the authors' choice), 3 iterations: 5.3 %, 52.1 % / 74.2 %;
+//   q = 0.9 (the default), 3 iterations: 43.9 %, 38.5 % / 55.1 %;
+//   quadrature energy, 1 iteration: 67.2 %, 50.0 % / 68.7 %;
+//   quadrature + fill outside the mask (4 px): 78.1 %, 52.1 % / 70.9 %.
+// Against the orientation of all the hair seen at the pixel it is 2–5 points higher. The strands'
+// own frizz is a large part of the rest: the same hairstyle without frizz gives 60.2 % within 5°
+// (quadrature), with half its frizz 56.1 %. Session 4's generator, whose frizz was point-to-point
+// noise that averaged out under the Gabor window (and looked woolly), gave 56.4 %. Other Gabor
+// scales, more orientations and a smoothed reference do not reach the goal either (docs/orient.md).
+// The bounds below guard the measured levels; the 90 % goal is open.
 struct AccuracyAtConfidence {
   double coverage = 0, within5 = 0, within10 = 0;  // share of mask with C ≥ 0.5; accuracy there
   double seen_within5 = 0;  // within 5° of the render's seen orientation (all the hair seen)
@@ -145,19 +143,19 @@ TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
   filled_options.mask_fill_sigma = 4.0;
   const AccuracyAtConfidence quadrature = MeasureRenderedAccuracy(r, mask, quadrature_options);
   const AccuracyAtConfidence filled = MeasureRenderedAccuracy(r, mask, filled_options);
-  EXPECT_GE(by_max.within5, 0.62);
-  EXPECT_GE(by_max.within10, 0.77);
+  EXPECT_GE(by_max.within5, 0.50);
+  EXPECT_GE(by_max.within10, 0.72);
   EXPECT_LT(by_max.coverage, 0.12);  // the sparse confidence that q < 1 fixes
-  EXPECT_GE(by_default.coverage, 0.35);
-  EXPECT_GE(by_default.within5, 0.39);
-  EXPECT_GE(by_default.within10, 0.52);
+  EXPECT_GE(by_default.coverage, 0.38);
+  EXPECT_GE(by_default.within5, 0.37);
+  EXPECT_GE(by_default.within10, 0.53);
   // The phase-invariant energy: no stripes of low confidence between strands.
-  EXPECT_GE(quadrature.coverage, 0.65);
-  EXPECT_GE(quadrature.within5, 0.52);
-  EXPECT_GE(quadrature.within10, 0.67);
+  EXPECT_GE(quadrature.coverage, 0.62);
+  EXPECT_GE(quadrature.within5, 0.48);
+  EXPECT_GE(quadrature.within10, 0.66);
   // Filling outside the mask: the outline against the face and shoulders no longer responds.
   EXPECT_GE(filled.coverage, quadrature.coverage + 0.05);
-  EXPECT_GE(filled.within5, 0.52);
+  EXPECT_GE(filled.within5, quadrature.within5);
   EXPECT_GE(filled.seen_within5, filled.within5);
 }
 

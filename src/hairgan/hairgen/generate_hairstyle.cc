@@ -39,10 +39,16 @@ struct HeadFrame {
   double chin_world_y = 0;    // chin height in model space
   double shell_bottom_y = 0;  // local y below which the shell constraint does not apply (ears)
   Vec3 whorl;                 // crown whorl, local
-  // Ear proxies (model space): spheres the growing hair flows around, so that strands pass
-  // smoothly over or behind the thin ears instead of snagging on them.
+  // Ear proxies (model space centres; semi-axes along the head's x, y, z): ellipsoids around the
+  // ears, blended into the body the hair grows over (HairBodyDistance), so that strands pass
+  // smoothly over the thin ears and cover them instead of snagging on their rims.
   Vec3 ear_centre[2];
-  double ear_radius = 0.03;
+  Vec3 ear_axes{0.03, 0.06, 0.04};
+  // Approximate signed distance from ear proxy e (negative inside).
+  double EarDistance(int e, const Vec3& p) const {
+    const Vec3 q = (axes.transpose() * (p - ear_centre[e])).cwiseQuotient(ear_axes);
+    return (q.norm() - 1) * ear_axes.minCoeff();
+  }
   // Lowest scalp elevation per azimuth bin (the hairline), kAzimuthBins bins over [−π, π).
   static constexpr int kAzimuthBins = 36;
   double hairline[kAzimuthBins];
@@ -98,15 +104,25 @@ HeadFrame MakeHeadFrame(const Bust& bust, const std::vector<ScalpPoint>& roots) 
         const double r = f.hairline[(b + 1) % HeadFrame::kAzimuthBins];
         f.hairline[b] = std::min(l, r);
       }
-  // Ears: outermost surface point at the height of the upper jaw landmarks, just behind them.
+  // Ears: centred 8 mm below and 3.2 cm behind the upper jaw landmarks (where the procedural
+  // bust's ear is: 1.68–1.76 m high, 1.4–4.2 cm behind them, flaring out from 95 to 114 mm
+  // towards its back rim), the proxy reaching 5 mm beyond the outermost surface point within
+  // ±2 cm of that centre.
   for (int e = 0; e < 2; ++e) {
     const double side = e == 0 ? -1 : 1;
     const Vec3 jaw = local[e == 0 ? 0 : 16];
-    const Vec3 start = f.World(Vec3(side * 0.35, jaw.y(), jaw.z() - 0.02));
+    const Vec3 centre(0, jaw.y() - 0.008, jaw.z() - 0.032);
     const Vec3 dir = f.axes * Vec3(-side, 0, 0);
-    const std::optional<double> t = bust.RayCast(start, dir, 0.35);
-    const double outer = t ? 0.35 - *t : std::abs(jaw.x());
-    f.ear_centre[e] = f.World(Vec3(side * (outer - f.ear_radius + 0.004), jaw.y(), jaw.z() - 0.02));
+    double outer = std::abs(jaw.x());
+    for (int a = -1; a <= 1; ++a) {
+      for (int b = -2; b <= 2; ++b) {
+        const Vec3 start(side * 0.35, centre.y() + 0.02 * a, centre.z() + 0.01 * b);
+        const std::optional<double> t = bust.RayCast(f.World(start), dir, 0.35);
+        if (t) outer = std::max(outer, 0.35 - *t);
+      }
+    }
+    f.ear_centre[e] =
+        f.World(Vec3(side * (outer + 0.005 - f.ear_axes.x()), centre.y(), centre.z()));
   }
   // Whorl: the root nearest the top-back direction.
   const Vec3 want = Vec3(0, 0.8, -0.6).normalized();
@@ -120,14 +136,48 @@ HeadFrame MakeHeadFrame(const Bust& bust, const std::vector<ScalpPoint>& roots) 
   return f;
 }
 
-// Moves p out of the bust and the ear proxies to at least `margin`.
-Vec3 Collide(const Bust& bust, const HeadFrame& f, Vec3 p, double margin, bool* contact) {
+// Blend radius (m) of the smooth union of the bust and the ear proxies (HairBodyDistance).
+constexpr double kEarBlend = 0.03;
+// Hair goes over the ears only while at least this much of its length (m) is left to grow.
+constexpr double kEarCoverLength = 0.08;
+
+// Signed distance (approximate, m) from the body the hair grows over: the bust, and around the ears
+// the smooth union (blend radius kEarBlend) of the bust and the ear proxies. The blend fills the
+// creases above, in front of and behind the ears with a gentle slope: hair that comes down the side
+// of the head slides out over the ear and covers it. (Pushing it radially off a sphere in the ear
+// parted it around the ear and left the ear bare in a hole of hair; pushing it sideways onto the
+// proxy made a step in the outline, wings at ear height: both seen on bob renders, session 5.)
+double HairBodyDistance(const Bust& bust, const HeadFrame& f, const Vec3& p) {
+  double d = bust.SignedDistance(p);
+  for (int e = 0; e < 2; ++e) {
+    const double ear = f.EarDistance(e, p);
+    const double h = std::max(kEarBlend - std::abs(d - ear), 0.0) / kEarBlend;
+    d = std::min(d, ear) - 0.25 * h * h * kEarBlend;
+  }
+  return d;
+}
+
+bool NearEars(const HeadFrame& f, const Vec3& p, double margin) {
+  return std::min(f.EarDistance(0, p), f.EarDistance(1, p)) < kEarBlend + margin;
+}
+
+// Moves p out of the bust (and, when `over_ears`, the hair body around the ears) to at least
+// `margin`.
+Vec3 Collide(const Bust& bust, const HeadFrame& f, Vec3 p, double margin, bool over_ears,
+             bool* contact) {
   for (int pass = 0; pass < 2; ++pass) {
-    for (const Vec3& c : f.ear_centre) {
-      const Vec3 d = p - c;
-      const double r = f.ear_radius + margin;
-      if (d.squaredNorm() < r * r) {
-        p = c + SafeNormalized(d, Vec3(0, 1, 0)) * r;
+    if (over_ears && NearEars(f, p, margin)) {
+      const double d = HairBodyDistance(bust, f, p);
+      if (d < margin) {
+        constexpr double kStep = 0.001;
+        Vec3 gradient;
+        for (int k = 0; k < 3; ++k) {
+          Vec3 a = p, b = p;
+          a[k] += kStep;
+          b[k] -= kStep;
+          gradient[k] = HairBodyDistance(bust, f, a) - HairBodyDistance(bust, f, b);
+        }
+        p += (margin - d) * SafeNormalized(gradient, f.axes.col(1));
         *contact = true;
       }
     }
@@ -137,6 +187,9 @@ Vec3 Collide(const Bust& bust, const HeadFrame& f, Vec3 p, double margin, bool* 
   }
   return p;
 }
+
+// Spacing (m) of the frizz noise's knots along a strand.
+constexpr double kFrizzScale = 0.015;
 
 // Per-strand plan decided at the root.
 struct StrandPlan {
@@ -265,13 +318,22 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
         0.002 + (plan.margin - 0.002) * SmoothStep(0, std::max(0.03, 2 * plan.margin), s + h);
     bool contact = false;
     const double sd = bust.SignedDistance(next);
-    next = Collide(bust, f, next, margin, &contact);
+    // Only hair long enough to pass an ear goes over it; shorter hair ends on or beside it (a
+    // short cut's ears show), instead of rounding into a puff over it.
+    const bool over_ears = plan.length - s > kEarCoverLength;
+    next = Collide(bust, f, next, margin, over_ears, &contact);
     if (contact) {
       // pushed out
-    } else if (sd > margin + plan.shell && f.Local(next).y() > f.shell_bottom_y) {
-      // Styled hair over the upper head stays in a shell: it lies on the layers below.
+    } else if (f.Local(next).y() > f.shell_bottom_y) {
+      // Styled hair over the upper head stays in a shell: it lies on the layers below. The shell
+      // is measured from the bust and the ear proxies together: from the bust alone it pulled
+      // the hair into the creases in front of and behind the ears and left them bare (session 5:
+      // 2–12 strands per 4 mm cell over the ear against ~100 beside it, on a bob).
+      const double shell_sd =
+          over_ears && NearEars(f, next, 0) ? HairBodyDistance(bust, f, next) : sd;
+      const double shell = margin + plan.shell;
       const Vec3 normal = bust.Normal(next);
-      if (normal.dot(f.axes.col(1)) > -0.5) next -= (sd - margin - plan.shell) * normal;
+      if (shell_sd > shell && normal.dot(f.axes.col(1)) > -0.5) next -= (shell_sd - shell) * normal;
     }
     Vec3 l = f.Local(next);
     if (plan.fringe) {
@@ -298,7 +360,7 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     }
     next = pos + h * dir;
     bool again = false;
-    next = Collide(bust, f, next, margin, &again);
+    next = Collide(bust, f, next, margin, over_ears, &again);
     if (next.y() < ModelBox::Origin().y() + 0.005) break;
     s += (next - pos).norm();
     pos = next;
@@ -428,10 +490,20 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
       }
     }
     if (p.frizz > 0) {
-      Vec3 noise = Vec3::Zero();
+      // Value noise over arc length: unit-variance Gaussian knots every kFrizzScale metres joined
+      // by a C¹ cubic (smoothstep) blend, so a strand bends by about frizz / kFrizzScale (≈ 4° at
+      // the tip for 1 mm) whatever its point spacing. (Point-to-point white kicks, as before, bent
+      // the 1 mm-spaced points of short hair by ~25° per point: crosshatched, woolly renders.)
+      const double length = spacing[i] * (points - 1);
+      const int knots = static_cast<int>(std::ceil(length / kFrizzScale)) + 2;
+      std::vector<Vec3> knot(knots);
+      for (Vec3& k : knot) k = Vec3(rng.Normal(), rng.Normal(), rng.Normal());
       for (int j = 1; j < points; ++j) {
-        const Vec3 kick(rng.Normal(), rng.Normal(), rng.Normal());
-        noise = 0.85 * noise + 0.5 * kick;
+        const double x = j * spacing[i] / kFrizzScale;
+        const int k = std::min(knots - 2, static_cast<int>(x));
+        const double a = SmoothStep(0, 1, x - k);
+        // (the blend of two unit Gaussians has variance (1−a)² + a², ≥ ½: rescale to 1)
+        const Vec3 noise = ((1 - a) * knot[k] + a * knot[k + 1]) / std::hypot(1 - a, a);
         const double t = static_cast<double>(j) / (points - 1);
         out[j] += p.frizz * std::pow(t, 1.5) * noise;
       }

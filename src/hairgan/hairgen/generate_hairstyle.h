@@ -10,12 +10,15 @@
 //      `stiffness / gravity` metres; every step is pushed out of the bust to a margin that grows
 //      with the root's height on the head (`volume`: upper layers lie on lower ones), kept off the
 //      face (only the fringe may hang over the forehead, and it stops above the brows), and slides
-//      in front of or behind the shoulders. Growth stops at the strand's length (length map over
-//      the scalp: `length_top`, `length_nape`, `length_side`) or at the cut line `cut_y`.
+//      in front of or behind the shoulders. Hair with more than 8 cm left to grow passes over the
+//      ears: around them it collides with a smooth union of the bust and an ellipsoid over each
+//      ear, so it covers them instead of parting around them. Growth stops at the strand's length
+//      (length map over the scalp: `length_top`, `length_nape`, `length_side`) or at the cut line
+//      `cut_y`.
 //   3. Clumping: towards the tip, strands are drawn to the centre line of their clump guide.
 //   4. Waves (planar sine) and curls (helix around the centre line), phase shared per clump.
-//   5. Frizz (smooth noise growing towards the tip), then a final collision pass: no point lies
-//      closer than 1.5 mm to the bust surface.
+//   5. Frizz (smooth noise over arc length, knots 1.5 cm apart, growing towards the tip), then a
+//      final collision pass: no point lies closer than 1.5 mm to the bust surface.
 // Deterministic: the same params and bust give the same bytes, whatever the thread count (each
 // strand draws from Rng::ForTask(params.seed, strand)). Runs on ThreadCount() threads.
 #pragma once

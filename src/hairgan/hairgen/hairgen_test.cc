@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/threads.h"
@@ -230,6 +231,81 @@ TEST(GenerateHairstyle, FringeHangsOverForeheadAboveTheBrows) {
 
 // Per family: length p50 and tip y p50 of 4 hairstyles lie in (about) the USC class's p10–p90
 // range, and the lateral spread |x| p90 within a few cm of the table (DESIGN.md §11).
+// Hair longer than the ears covers them: seen from the side, strands pass outside the ear, not
+// only outside the side of the head next to it. Per 4 mm cell of (y, z) over the right ear (where
+// the bust reaches beyond x = 9 cm: only the ear does) and over the head behind and in front of it,
+// the number of strands with a point outside the bust surface there. Measured on this long straight
+// style (3,000 strands): 3.0 per ear cell against 10.5 beside it (0.29); session 4's generator,
+// whose shell pulled the hair into the creases around the ear, 0.9 against 11.9 (0.08). (On the
+// test's bob both generators give about 0.3; on the bob of `hairgan hairstyles --seed 4242`, whose
+// renders showed the ear bare, 0.22 before and 0.34 now.)
+TEST(GenerateHairstyle, HairLongerThanTheEarsCoversThem) {
+  const Bust& bust = TestBust();
+  HairstyleParams p = TestParams(4, 3000);  // long straight
+  const HairModel m = GenerateHairstyle(p, bust);
+  constexpr double kCell = 0.004, kY0 = 1.64, kY1 = 1.78, kZ0 = -0.09, kZ1 = 0.03;
+  const int ny = static_cast<int>((kY1 - kY0) / kCell), nz = static_cast<int>((kZ1 - kZ0) / kCell);
+  std::vector<double> outer(ny * nz, -1);
+  for (int i = 0; i < ny; ++i) {
+    for (int k = 0; k < nz; ++k) {
+      const Eigen::Vector3d o(0.3, kY0 + (i + 0.5) * kCell, kZ0 + (k + 0.5) * kCell);
+      const std::optional<double> t = bust.RayCast(o, Eigen::Vector3d(-1, 0, 0), 0.3);
+      if (t) outer[i * nz + k] = 0.3 - *t;
+    }
+  }
+  std::vector<int> count(ny * nz, 0);
+  for (const Strand& s : m.strands) {
+    std::vector<char> seen(ny * nz, 0);
+    for (const Eigen::Vector3f& q : s) {
+      const int i = static_cast<int>(std::floor((q.y() - kY0) / kCell));
+      const int k = static_cast<int>(std::floor((q.z() - kZ0) / kCell));
+      if (i < 0 || i >= ny || k < 0 || k >= nz || outer[i * nz + k] < 0) continue;
+      if (q.x() > outer[i * nz + k] && !seen[i * nz + k]) seen[i * nz + k] = 1, ++count[i * nz + k];
+    }
+  }
+  double ear = 0, head = 0;
+  int ear_cells = 0, head_cells = 0;
+  for (int c = 0; c < ny * nz; ++c) {
+    if (outer[c] > 0.09)
+      ear += count[c], ++ear_cells;
+    else if (outer[c] > 0.05)
+      head += count[c], ++head_cells;
+  }
+  ASSERT_GT(ear_cells, 50);
+  ASSERT_GT(head_cells, 50);
+  ear /= ear_cells;
+  head /= head_cells;
+  std::printf("strands per 4 mm cell over the ear %.1f, over the head beside it %.1f\n", ear, head);
+  EXPECT_GT(ear, 0.2 * head);
+}
+
+// Frizz bends strands smoothly: over the last third of short straight strands with 100 points
+// (about 1.2 mm apart), the turning angle between consecutive segments stays small. Session 4's
+// point-to-point frizz kinked them (measured on this style: median 43.5°, 90th percentile 96.5°;
+// renders of short cuts looked woolly); the value noise over arc length gives 2.7° / 7.2°.
+TEST(GenerateHairstyle, FrizzBendsShortHairSmoothly) {
+  HairstyleParams p = TestParams(1, 300);  // short layered
+  p.points_per_strand = 100;
+  p.frizz = 0.0015;  // the top of the short-layered draw
+  const HairModel m = GenerateHairstyle(p, TestBust());
+  std::vector<double> turns;
+  for (const Strand& s : m.strands) {
+    for (size_t j = 2 * s.size() / 3; j + 1 < s.size(); ++j) {
+      const Eigen::Vector3f a = s[j] - s[j - 1], b = s[j + 1] - s[j];
+      if (a.norm() < 1e-6f || b.norm() < 1e-6f) continue;
+      turns.push_back(std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0f, 1.0f)) * 180 /
+                      M_PI);
+    }
+  }
+  ASSERT_GT(turns.size(), 1000u);
+  std::sort(turns.begin(), turns.end());
+  const double median = turns[turns.size() / 2], p90 = turns[turns.size() * 9 / 10];
+  std::printf("turning angle near the tips: median %.2f deg, 90th percentile %.2f deg\n", median,
+              p90);
+  EXPECT_LT(median, 5.0);
+  EXPECT_LT(p90, 12.0);
+}
+
 TEST(GenerateHairstyle, FamilyStatisticsNearUscTable) {
   for (int f = 0; f < kFamilyCount; ++f) {
     HairModel all;

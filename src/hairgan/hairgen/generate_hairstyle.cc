@@ -469,6 +469,7 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
       Vec3 u =
           SafeNormalized(tangent.cross(outward), SafeNormalized(tangent.unitOrthogonal(), outward));
       const double phase = clump_phase + rng.Uniform(-0.3, 0.3);
+      const double wave_phase = 0.5 * (clump_phase - M_PI) + rng.Uniform(-0.2, 0.2);
       const double radius = p.curl_radius * clump_radius * rng.Uniform(0.9, 1.1);
       const double amplitude = p.wave_amplitude * clump_radius;
       for (int j = 1; j < points; ++j) {
@@ -483,8 +484,20 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
           offset += ramp * radius * (std::cos(a) * u + std::sin(a) * v);
         }
         if (amplitude > 0) {
-          const double a = phase + 2 * M_PI * s / p.wave_period;
-          offset += ramp * amplitude * std::sin(a) * (0.9 * u + 0.3 * v);
+          // The wave's phase follows the height on the head, not the arc length: locks from roots
+          // at different heights wave in step, in bands across the hair, as set waves do. (By arc
+          // length with a random phase per clump, neighbouring locks crossed at ±40–60° in a
+          // lattice: seen on long wavy renders, session 5.) The clump phase shifts it by up to ±¼
+          // of a period.
+          // It moves the strand sideways within the hair sheet (t × the outward direction from the
+          // head centre, the same for every strand passing a place, whatever path it came by; the
+          // transported frame differed between neighbours and gave a herringbone) and a little
+          // outwards.
+          const double height = frame.Local(line[j]).y();
+          const double a = wave_phase - 2 * M_PI * height / p.wave_period;
+          const Vec3 out_j = SafeNormalized(line[j] - frame.centre, outward);
+          const Vec3 side_j = SafeNormalized(t_j.cross(out_j), u);
+          offset += ramp * amplitude * std::sin(a) * (0.9 * side_j + 0.3 * out_j);
         }
         out[j] = line[j] + offset;
       }

@@ -16,7 +16,8 @@
 //      (length map over the scalp: `length_top`, `length_nape`, `length_side`) or at the cut line
 //      `cut_y`.
 //   3. Clumping: towards the tip, strands are drawn to the centre line of their clump guide.
-//   4. Waves (planar sine) and curls (helix around the centre line), phase shared per clump.
+//   4. Waves (a sine sideways within the hair sheet whose phase follows the height, so locks wave
+//      in step) and curls (helix around the centre line, phase shared per clump).
 //   5. Frizz (smooth noise over arc length, knots 1.5 cm apart, growing towards the tip), then a
 //      final collision pass: no point lies closer than 1.5 mm to the bust surface.
 // Deterministic: the same params and bust give the same bytes, whatever the thread count (each

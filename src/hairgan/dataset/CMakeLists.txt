@@ -21,8 +21,7 @@ if(TARGET hairgan_orient)
 endif()
 add_library(hairgan_dataset ${HAIRGAN_DATASET_SOURCES})
 target_include_directories(hairgan_dataset PUBLIC ${HAIRGAN_SRC})
-target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS}
-  PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS} nlohmann_json::nlohmann_json)
 
 set(HAIRGAN_DATASET_TESTS test_hair.cc voxel_mask_test.cc voxelize_test.cc voxelize_bust_test.cc
   pose_test.cc samples_test.cc)

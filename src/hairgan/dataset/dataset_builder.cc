@@ -45,7 +45,8 @@ std::vector<std::string> ListHairstyleFiles(const std::string& dir) {
       for (const auto& e : j["hairstyles"]) {
         if (e.value("mirrored", false)) continue;
         const std::string file = e.value("file", "");
-        if (file.empty()) throw FormatError(manifest.string(), -1, "hairstyle entry without 'file'");
+        if (file.empty())
+          throw FormatError(manifest.string(), -1, "hairstyle entry without 'file'");
         files.push_back((fs::path(dir) / file).string());
       }
     }
@@ -96,6 +97,10 @@ DatasetSummary BuildDataset(const DatasetOptions& options) {
   manifest.shard_count = options.shard_count;
   manifest.val_fraction = options.val_fraction;
   manifest.test_fraction = options.test_fraction;
+  manifest.orient.quadrature = options.pair.orient.quadrature;
+  manifest.orient.mask_fill_sigma = options.pair.orient.mask_fill_sigma;
+  manifest.orient.min_iterations = options.pair.min_orient_iterations;
+  manifest.orient.max_iterations = options.pair.max_orient_iterations;
 
   const int64_t total = static_cast<int64_t>(files.size()) * mirrors * options.poses;
   int64_t mine = 0;
@@ -186,7 +191,8 @@ DatasetManifest MergeShardManifests(const std::string& dir) {
   CheckArgument(!paths.empty(), dir + ": no shard manifests (manifest.shard-*.json) to merge");
   for (const fs::path& p : paths) shards.push_back(ReadManifestFile(p.string()));
   CheckArgument(static_cast<int>(shards.size()) == shards.front().shard_count,
-                dir + ": found " + std::to_string(shards.size()) + " shard manifests but the shards say " +
+                dir + ": found " + std::to_string(shards.size()) +
+                    " shard manifests but the shards say " +
                     std::to_string(shards.front().shard_count));
   const DatasetManifest merged = MergeManifests(shards);
   WriteManifest(dir, merged);

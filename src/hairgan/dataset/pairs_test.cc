@@ -176,6 +176,8 @@ TEST(DatasetBuilder, ShardsAndResumeGiveTheSamplesOfOneRun) {
   o.output_dir = (root / "one").string();
   const DatasetSummary whole = BuildDataset(o);
   EXPECT_EQ(whole.samples, 8);  // 2 hairstyles × 2 mirrors × 2 poses
+  // The manifest records how the orientation maps were made (the authors' recipe here).
+  EXPECT_TRUE(ReadManifest(o.output_dir).orient == OrientRecipe());
   EXPECT_EQ(whole.written, 8);
   EXPECT_GT(whole.bytes, 8 * (4 * 128 * 128 + 3 * 12 * 16 * 16));
   o.output_dir = (root / "sharded").string();

@@ -100,6 +100,34 @@ std::string ManifestFileName(int shard_index, int shard_count) {
   return name;
 }
 
+bool OrientRecipe::operator==(const OrientRecipe& o) const {
+  return quadrature == o.quadrature && mask_fill_sigma == o.mask_fill_sigma &&
+         min_iterations == o.min_iterations && max_iterations == o.max_iterations;
+}
+
+json ToJson(const OrientRecipe& r) {
+  return {{"quadrature", r.quadrature},
+          {"mask_fill_sigma", r.mask_fill_sigma},
+          {"min_iterations", r.min_iterations},
+          {"max_iterations", r.max_iterations}};
+}
+
+OrientRecipe OrientRecipeFromJson(const json& j, const std::string& where) {
+  if (!j.is_object()) throw FormatError(where, -1, "field 'orient' must be an object");
+  OrientRecipe r;
+  if (j.contains("quadrature")) r.quadrature = Field<bool>(j, "quadrature", where);
+  if (j.contains("mask_fill_sigma")) r.mask_fill_sigma = Field<double>(j, "mask_fill_sigma", where);
+  if (j.contains("min_iterations")) r.min_iterations = Field<int>(j, "min_iterations", where);
+  if (j.contains("max_iterations")) r.max_iterations = Field<int>(j, "max_iterations", where);
+  if (r.min_iterations < 1 || r.max_iterations > 10 || r.min_iterations > r.max_iterations) {
+    throw FormatError(where, -1, "orient: iterations must satisfy 1 <= min <= max <= 10");
+  }
+  if (!(r.mask_fill_sigma >= 0 && r.mask_fill_sigma <= 100)) {
+    throw FormatError(where, -1, "orient: mask_fill_sigma must lie in [0, 100]");
+  }
+  return r;
+}
+
 void WriteManifest(const std::string& dir, const DatasetManifest& m) {
   WriteManifestFile((fs::path(dir) / kManifestName).string(), m);
 }
@@ -121,6 +149,7 @@ void WriteManifestFile(const std::string& path, const DatasetManifest& m) {
             {"poses_per_hairstyle", m.poses_per_hairstyle},
             {"shard", {{"index", m.shard_index}, {"count", m.shard_count}}},
             {"split_fractions", {{"val", m.val_fraction}, {"test", m.test_fraction}}},
+            {"orient", ToJson(m.orient)},
             {"samples", json::array()}};
   for (const SampleRecord& r : m.samples) j["samples"].push_back(ToJson(r));
   const std::string text = j.dump(1);
@@ -155,6 +184,7 @@ DatasetManifest ReadManifestFile(const std::string& path) {
     m.val_fraction = Field<double>(j["split_fractions"], "val", path);
     m.test_fraction = Field<double>(j["split_fractions"], "test", path);
   }
+  if (j.contains("orient")) m.orient = OrientRecipeFromJson(j["orient"], path);
   const json& samples = j.contains("samples") ? j["samples"] : json();
   if (!samples.is_array()) throw FormatError(path, -1, "field 'samples' must be an array");
   for (const json& s : samples) m.samples.push_back(RecordFromJson(s, path));
@@ -181,6 +211,9 @@ DatasetManifest MergeManifests(const std::vector<DatasetManifest>& shards) {
     CheckArgument(s.seed == out.seed, "dataset merge: shards have different seeds");
     CheckArgument(s.poses_per_hairstyle == out.poses_per_hairstyle,
                   "dataset merge: shards have different poses per hairstyle");
+    CheckArgument(s.orient == out.orient,
+                  "dataset merge: shards have different orientation recipes (" +
+                      ToJson(out.orient).dump() + " vs " + ToJson(s.orient).dump() + ")");
     for (const SampleRecord& r : s.samples) {
       auto it = by_id.find(r.id);
       if (it == by_id.end()) {

@@ -10,6 +10,8 @@
 //     "volume_shape": [3, 48, 64, 64], "box": {"origin": [...], "size": [...]},
 //     "seed": 1, "poses_per_hairstyle": 12, "shard": {"index": 0, "count": 1},
 //     "split_fractions": {"val": 0.1, "test": 0.1},
+//     "orient": {"quadrature": false, "mask_fill_sigma": 0, "min_iterations": 3,
+//                "max_iterations": 5},
 //     "samples": [ {"id": "h0001_m0_p03", "hairstyle": "h0001", "mirror": false, "pose": 3,
 //                   "split": "train", "x": "samples/h0001_m0_p03.x.npy",
 //                   "y": "samples/h0001_m0_p03.y.npy", "rotation_deg": [rx, ry, rz],
@@ -20,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -40,12 +43,30 @@ struct SampleRecord {
   uint64_t seed = 0;  // seed of everything random in this sample (render look, iterations)
 };
 
+// How X's orientation channels were computed, beyond the preset (orient/orientation.h options):
+// the dataset builder records it in the manifest ("orient"), training copies it into the model
+// file's meta ("orient"), and reconstruct computes a photo's maps the same way
+// (pipeline/reconstruct.h PhotoOptionsForModel). Absent from a manifest or a model file = these
+// defaults, the authors' method, which every dataset before session 5 used.
+struct OrientRecipe {
+  bool quadrature = false;       // OrientOptions::quadrature
+  double mask_fill_sigma = 0.0;  // OrientOptions::mask_fill_sigma, pixels
+  int min_iterations = 3;        // orientation iterations, drawn per sample in [min, max]
+  int max_iterations = 5;
+  bool operator==(const OrientRecipe& other) const;
+};
+nlohmann::json ToJson(const OrientRecipe& recipe);
+// Missing keys keep their defaults; throws FormatError naming `where` for a wrong type or a value
+// out of range (iterations 1 .. 10, min ≤ max; fill sigma in [0, 100]).
+OrientRecipe OrientRecipeFromJson(const nlohmann::json& j, const std::string& where);
+
 struct DatasetManifest {
   std::string preset;  // preset name (core/model_space.h)
   uint64_t seed = 0;
   int poses_per_hairstyle = 0;
   int shard_index = 0, shard_count = 1;
   double val_fraction = 0.1, test_fraction = 0.1;
+  OrientRecipe orient;
   std::vector<SampleRecord> samples;
 
   // Samples of one split ("train", "val", "test"; "all" gives every sample), manifest order.
@@ -67,7 +88,8 @@ void WriteManifestFile(const std::string& path, const DatasetManifest& manifest)
 // File name of a shard's manifest: "manifest.json" when shard_count is 1, else
 // "manifest.shard-III-of-NNN.json" (1-based III).
 std::string ManifestFileName(int shard_index, int shard_count);
-// Joins shard manifests of one dataset: same preset and seed required (InvalidArgument otherwise);
+// Joins shard manifests of one dataset: same preset, seed, poses and orientation recipe required
+// (InvalidArgument otherwise);
 // samples are ordered by id, duplicates (same id) must be identical and are kept once.
 DatasetManifest MergeManifests(const std::vector<DatasetManifest>& shards);
 

@@ -107,6 +107,43 @@ TEST(Samples, ManifestRoundTripAndMerge) {
   fs::remove_all(dir);
 }
 
+// The orientation recipe travels with the manifest; an older manifest without it reads as the
+// authors' recipe; shards must agree on it.
+TEST(Samples, OrientRecipeRoundTripsDefaultsAndMustMatchToMerge) {
+  const fs::path dir = fs::temp_directory_path() / "hairgan_manifest_orient_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  DatasetManifest a;
+  a.preset = "tiny";
+  a.seed = 5;
+  a.poses_per_hairstyle = 1;
+  a.orient.quadrature = true;
+  a.orient.mask_fill_sigma = 4;
+  a.orient.min_iterations = a.orient.max_iterations = 1;
+  WriteManifest(dir.string(), a);
+  const OrientRecipe back = ReadManifest(dir.string()).orient;
+  EXPECT_TRUE(back.quadrature);
+  EXPECT_EQ(back.mask_fill_sigma, 4.0);
+  EXPECT_EQ(back.min_iterations, 1);
+  EXPECT_EQ(back.max_iterations, 1);
+  DatasetManifest b = a;
+  b.orient = OrientRecipe();
+  EXPECT_THROW(MergeManifests({a, b}), InvalidArgument);
+  std::ofstream(dir / "manifest.json")
+      << "{\"format\": \"hairgan-dataset\", \"preset\": \"tiny\", \"seed\": 1, "
+         "\"poses_per_hairstyle\": 1, \"samples\": []}";
+  const OrientRecipe old = ReadManifest(dir.string()).orient;
+  EXPECT_FALSE(old.quadrature);
+  EXPECT_EQ(old.mask_fill_sigma, 0.0);
+  EXPECT_EQ(old.min_iterations, 3);
+  EXPECT_EQ(old.max_iterations, 5);
+  EXPECT_THROW(
+      OrientRecipeFromJson(nlohmann::json{{"min_iterations", 4}, {"max_iterations", 2}}, "m.json"),
+      FormatError);
+  EXPECT_THROW(OrientRecipeFromJson(nlohmann::json{{"quadrature", "yes"}}, "m.json"), FormatError);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 TEST(Samples, EvenlySpacedIndicesSpreadOverTheSplit) {
   EXPECT_EQ(EvenlySpacedIndices(10, 4), (std::vector<int64_t>{0, 2, 5, 7}));

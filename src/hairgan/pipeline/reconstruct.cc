@@ -190,6 +190,21 @@ void SynthesizeReconstruction(const ReconstructOptions& options, const std::stri
   r.timings.push_back({"synthesis", SecondsSince(start)});
 }
 
+PhotoOptions PhotoOptionsForModel(const PhotoOptions& options,
+                                  const net::LoadedGenerator& generator,
+                                  const std::string& model_path) {
+  PhotoOptions out = options;
+  out.preset = generator.preset.name;
+  const OrientRecipe recipe = generator.meta.contains("orient")
+                                  ? OrientRecipeFromJson(generator.meta["orient"], model_path)
+                                  : OrientRecipe();
+  out.orient.quadrature = recipe.quadrature;
+  out.orient.mask_fill_sigma = recipe.mask_fill_sigma;
+  out.orient.iterations =
+      std::clamp(out.orient.iterations, recipe.min_iterations, recipe.max_iterations);
+  return out;
+}
+
 Reconstruction Reconstruct(const ReconstructOptions& options, const std::string& photo_path,
                            const Bust& bust) {
   options.Check();
@@ -198,8 +213,7 @@ Reconstruction Reconstruct(const ReconstructOptions& options, const std::string&
   auto start = std::chrono::steady_clock::now();
   const net::LoadedGenerator generator = LoadModelForReconstruction(model_path);
   const double load_seconds = SecondsSince(start);
-  PhotoOptions photo_options = options.photo;
-  photo_options.preset = generator.preset.name;
+  const PhotoOptions photo_options = PhotoOptionsForModel(options.photo, generator, model_path);
   PhotoResult photo = PhotoToMaps(photo_options, photo_path, bust);
   photo.timings.insert(photo.timings.begin(), {"load model", load_seconds});
   Reconstruction r = ReconstructFromMaps(options, std::move(photo), generator);

@@ -19,6 +19,7 @@
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/types.h"
 #include "hairgan/dataset/pose.h"
+#include "hairgan/dataset/samples.h"
 #include "hairgan/eval/image_metrics.h"
 #include "hairgan/net/inference.h"
 #include "hairgan/net/model_file.h"
@@ -70,6 +71,14 @@ std::vector<std::string> DefaultModelCandidates();
 // The generator of `path`; throws InvalidArgument "model file not found: PATH" when it is missing
 // (the message tells how to pass --model), else LoadGenerator's errors.
 net::LoadedGenerator LoadModelForReconstruction(const std::string& path);
+
+// The photo options for a generator: `options` with the generator's preset and the orientation
+// recipe of its training data (meta "orient", dataset/samples.h OrientRecipe; absent = the
+// authors' method): quadrature and mask fill as recorded, iterations clamped into the recipe's
+// [min, max]. Throws FormatError naming `model_path` for a malformed recipe.
+PhotoOptions PhotoOptionsForModel(const PhotoOptions& options,
+                                  const net::LoadedGenerator& generator,
+                                  const std::string& model_path);
 
 // The whole job. Throws the photo layer's errors (no face, unreadable image, …), the model's and
 // the synthesis' (InvalidArgument when the network predicts no hair).

@@ -161,6 +161,33 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
     EXPECT_EQ(entry.path().filename().string().find(".out.partial"), std::string::npos);
 }
 
+// A photo is oriented the way the model's training data were: the recipe in the model's meta
+// (quadrature, fill, iterations clamped into its range); without one, the authors' method.
+TEST(Reconstruct, PhotoOptionsFollowTheModelsOrientRecipe) {
+  net::LoadedGenerator g;
+  g.preset = GetPreset("tiny");
+  PhotoOptions base;
+  base.orient.iterations = 3;
+  const PhotoOptions plain = PhotoOptionsForModel(base, g, "m.pt");
+  EXPECT_EQ(plain.preset, "tiny");
+  EXPECT_FALSE(plain.orient.quadrature);
+  EXPECT_EQ(plain.orient.mask_fill_sigma, 0.0);
+  EXPECT_EQ(plain.orient.iterations, 3);
+  g.meta["orient"] = {
+      {"quadrature", true}, {"mask_fill_sigma", 4.0}, {"min_iterations", 1}, {"max_iterations", 1}};
+  const PhotoOptions recorded = PhotoOptionsForModel(base, g, "m.pt");
+  EXPECT_TRUE(recorded.orient.quadrature);
+  EXPECT_EQ(recorded.orient.mask_fill_sigma, 4.0);
+  EXPECT_EQ(recorded.orient.iterations, 1);
+  g.meta["orient"] = {{"max_iterations", 20}};
+  try {
+    PhotoOptionsForModel(base, g, "m.pt");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.pt"), std::string::npos);
+  }
+}
+
 TEST(Reconstruct, MissingModelIsAClearError) {
   const World& w = GetWorld();
   ReconstructOptions o = TestOptions(w);

@@ -12,6 +12,7 @@
 #include "hairgan/core/progress.h"
 #include "hairgan/core/random.h"
 #include "hairgan/core/threads.h"
+#include "hairgan/dataset/samples.h"
 #include "hairgan/eval/volume_metrics.h"
 #include "hairgan/net/inference.h"
 #include "hairgan/net/model_file.h"
@@ -347,12 +348,21 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
   auto old_term = std::signal(SIGTERM, HandleStopSignal);
   Progress progress("train", options.iterations - trainer.step(), options.quiet || !writer);
   const auto start = std::chrono::steady_clock::now();
+  // Model files carry how their data's orientation maps were made (dataset/samples.h
+  // OrientRecipe), so reconstruct computes a photo's maps the same way.
+  const nlohmann::json orient =
+      ToJson(data_dir.empty() ? OrientRecipe() : ReadManifest(data_dir).orient);
+  auto model_meta = [&]() {
+    return nlohmann::json{{"step", trainer.step()},
+                          {"data", data_dir},
+                          {"options", options.ToJson()},
+                          {"orient", orient}};
+  };
   auto save = [&]() {
     if (!writer) return;
     const fs::path path = checkpoints / CheckpointName(trainer.step());
     trainer.SaveCheckpoint(path.string());
-    nlohmann::json meta = {
-        {"step", trainer.step()}, {"data", data_dir}, {"options", options.ToJson()}};
+    nlohmann::json meta = model_meta();
     if (!summary.last_validation.is_null()) meta["validation"] = summary.last_validation;
     net::SaveGenerator((run / "model.pt").string(), trainer.generator(), meta);
     summary.checkpoint = path.string();
@@ -403,10 +413,8 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
                    "step,iou,precision,recall,directed_angle_deg,undirected_angle_deg", line);
         if (v["iou"].get<double>() > best_iou) {
           best_iou = v["iou"].get<double>();
-          const nlohmann::json meta = {{"step", trainer.step()},
-                                       {"data", data_dir},
-                                       {"options", options.ToJson()},
-                                       {"validation", v}};
+          nlohmann::json meta = model_meta();
+          meta["validation"] = v;
           net::SaveGenerator((run / "best_model.pt").string(), trainer.generator(), meta);
         }
       }

@@ -10,6 +10,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/threads.h"
+#include "hairgan/dataset/samples.h"
 #include "hairgan/eval/volume_metrics.h"
 #include "hairgan/net/model_file.h"
 #include "hairgan/train/test_support.h"
@@ -175,6 +176,8 @@ TEST(Trainer, KeepsTheBestValidatedGenerator) {
   net::LoadedGenerator g = net::LoadGenerator((dir / "best_model.pt").string());
   EXPECT_EQ(g.meta["step"].get<int64_t>(), best_step);
   EXPECT_NEAR(g.meta["validation"]["iou"].get<double>(), best, 1e-4);
+  // No dataset folder (a custom source): the authors' orientation recipe is recorded.
+  EXPECT_EQ(g.meta["orient"], ToJson(OrientRecipe()));
   // The stored generator is the one that scored it.
   const double rescored = Validate(g.generator, *source, 2, torch::kCPU)["iou"].get<double>();
   EXPECT_NEAR(rescored, best, 1e-4);

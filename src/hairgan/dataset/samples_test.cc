@@ -28,6 +28,23 @@ SampleRecord MakeRecord(const std::string& hairstyle, int pose, uint64_t seed) {
   return r;
 }
 
+// An empty folder of this name under the system's temporary folder.
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A tiny-preset manifest with seed 5 and no samples.
+DatasetManifest TinyManifest(int poses_per_hairstyle) {
+  DatasetManifest m;
+  m.preset = "tiny";
+  m.seed = 5;
+  m.poses_per_hairstyle = poses_per_hairstyle;
+  return m;
+}
+
 TEST(Samples, SplitIsByHairstyleAndNearTheFractions) {
   std::map<std::string, int> counts;
   for (int i = 0; i < 4000; ++i) counts[SplitOfHairstyle("h" + std::to_string(i), 7, 0.1, 0.1)]++;
@@ -38,9 +55,7 @@ TEST(Samples, SplitIsByHairstyleAndNearTheFractions) {
 }
 
 TEST(Samples, WriteReadRoundTripWithQuantisation) {
-  const fs::path dir = fs::temp_directory_path() / "hairgan_samples_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = FreshDir("hairgan_samples_test");
   const SampleRecord r = MakeRecord("h0001", 3, 5);
   Maps x(4, 8, 8);
   for (size_t i = 0; i < x.data.size(); ++i) x.data[i] = (i % 17) / 16.0f;
@@ -67,13 +82,8 @@ TEST(Samples, WriteReadRoundTripWithQuantisation) {
 }
 
 TEST(Samples, ManifestRoundTripAndMerge) {
-  const fs::path dir = fs::temp_directory_path() / "hairgan_manifest_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  DatasetManifest a;
-  a.preset = "tiny";
-  a.seed = 5;
-  a.poses_per_hairstyle = 2;
+  const fs::path dir = FreshDir("hairgan_manifest_test");
+  DatasetManifest a = TinyManifest(2);
   a.shard_count = 2;
   a.samples = {MakeRecord("h0001", 0, 5), MakeRecord("h0001", 1, 5)};
   WriteManifest(dir.string(), a);
@@ -110,13 +120,8 @@ TEST(Samples, ManifestRoundTripAndMerge) {
 // The orientation recipe travels with the manifest; an older manifest without it reads as the
 // authors' recipe; shards must agree on it.
 TEST(Samples, OrientRecipeRoundTripsDefaultsAndMustMatchToMerge) {
-  const fs::path dir = fs::temp_directory_path() / "hairgan_manifest_orient_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  DatasetManifest a;
-  a.preset = "tiny";
-  a.seed = 5;
-  a.poses_per_hairstyle = 1;
+  const fs::path dir = FreshDir("hairgan_manifest_orient_test");
+  DatasetManifest a = TinyManifest(1);
   a.orient.quadrature = true;
   a.orient.mask_fill_sigma = 4;
   a.orient.min_iterations = a.orient.max_iterations = 1;

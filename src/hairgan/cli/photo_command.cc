@@ -87,6 +87,13 @@ void AddPhotoCommand(CLI::App& app) {
   cmd->add_option("--orient-iterations", args->options.orient.iterations,
                   "Orientation iterations with confidence feedback, 1..10")
       ->default_val(OrientOptions{}.iterations);
+  cmd->add_flag("--quadrature", args->options.orient.quadrature,
+                "Phase-invariant Gabor energy (hairgan orient --quadrature), for a model whose data "
+                "were made with hairgan dataset --quadrature (use --orient-iterations 1)");
+  cmd->add_option("--mask-fill", args->options.orient.mask_fill_sigma,
+                  "Fill outside the hair mask before orienting, sigma in pixels (hairgan orient "
+                  "--mask-fill); 0 = off, as the shipped model's data")
+      ->default_val(0.0);
   cmd->add_option("--grabcut-size", args->options.mask.work_size,
                   "Resolution of the automatic mask's GrabCut, pixels, 64..1024")
       ->default_val(HairMaskOptions{}.work_size);

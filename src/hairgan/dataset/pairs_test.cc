@@ -85,10 +85,10 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
 // (quadrature), with half its frizz 56.1 %. Session 4's generator, whose frizz was point-to-point
 // noise that averaged out under the Gabor window (and looked woolly), gave 56.4 %. Other Gabor
 // scales, more orientations and a smoothed reference do not reach the goal either (docs/orient.md).
-// The bounds below guard the measured levels. Where the errors lie (error map of the quadrature
-// run without frizz): the crown and parting, where strands from different roots cross and are
-// foreshortened; the fringe; the cut ends over the shoulders; the outline. The hanging sheets are
-// mostly within 5°.
+// The bounds below are floors at the measured levels (guards against getting worse, not the goal).
+// Where the errors lie (error map of the quadrature run without frizz): the crown and parting,
+// where strands from different roots cross and are foreshortened; the fringe; the cut ends over the
+// shoulders; the outline. The hanging sheets are mostly within 5°.
 struct AccuracyAtConfidence {
   double coverage = 0, within5 = 0, within10 = 0;  // share of mask with C ≥ 0.5; accuracy there
   double seen_within5 = 0;  // within 5° of the render's seen orientation (all the hair seen)
@@ -127,7 +127,7 @@ AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
   return a;
 }
 
-TEST(Pairs, RenderedStrandOrientationMatchesProjectedDirections) {
+TEST(Pairs, RenderedHairstyleOrientationKeepsItsMeasuredAccuracy) {
   const HairModel hair = TestHairstyle(Family::kLongStraight, 3000, 5);
   RenderOptions ro;
   ro.size = 512;

@@ -132,19 +132,24 @@ TEST(VoxelizeTest, OpposingStrandsCancelAndAreFilledFromNeighbours) {
   const VoxelGrid grid(GetPreset("cpu"));
   HairModel hair;
   // Two strands down the same line in opposite directions over the middle part only, plus a long
-  // downward strand next to them that gives the neighbours a direction.
-  const Eigen::Vector3d top(0.0, 1.80, 0.0), bottom(0.0, 1.50, 0.0);
-  hair.strands.push_back(testing::StraightStrand(top, bottom, 50));
+  // downward strand two voxels beside them (beyond the splat radius of 0.9 voxels, so it adds no
+  // weight to their voxels) that gives the neighbours a direction.
+  const double side = 2.0 * grid.step();
+  hair.strands.push_back(testing::StraightStrand({side, 1.80, 0.0}, {side, 1.50, 0.0}, 50));
   hair.strands.push_back(testing::StraightStrand({0.0, 1.70, 0.0}, {0.0, 1.60, 0.0}, 30));
   hair.strands.push_back(testing::StraightStrand({0.0, 1.60, 0.0}, {0.0, 1.70, 0.0}, 30));
   VoxelizeStats stats;
   const Volume v = VoxelizeStrandsExcluding({}, hair, grid, NoExclusion(grid), &stats);
   ExpectUnitOrZero(v);
-  // Along the middle part the first strand dominates (weight 1 : 2 against... no: 1 down + 1 down
-  // + 1 up = net 1 down of 3), so the net direction still points down there.
+  // The pair's voxels cancel and take the direction of their neighbours: down.
+  EXPECT_GT(stats.cancelled, 0);
   int d, h, w;
   ASSERT_TRUE(grid.PointToIndex({0.0, 1.65, 0.0}, &d, &h, &w));
-  EXPECT_LT(AngleDeg(v.Vector(d, h, w).cast<double>(), {0, -1, 0}), 1.0);
+  ASSERT_TRUE(v.Occupied(d, h, w));
+  const double filled_error = AngleDeg(v.Vector(d, h, w).cast<double>(), {0, -1, 0});
+  std::printf("cancelled %lld voxels; the middle one points %.2f deg from down\n",
+              static_cast<long long>(stats.cancelled), filled_error);
+  EXPECT_LT(filled_error, 10.0);
   // With only the two opposing strands every splatted voxel cancels; all stay occupied with a
   // unit vector.
   HairModel opposing;
@@ -152,6 +157,7 @@ TEST(VoxelizeTest, OpposingStrandsCancelAndAreFilledFromNeighbours) {
   const Volume u = VoxelizeStrandsExcluding({}, opposing, grid, NoExclusion(grid), &stats);
   ExpectUnitOrZero(u);
   EXPECT_GT(stats.cancelled, 0);
+  EXPECT_EQ(stats.cancelled, stats.splatted);
   EXPECT_EQ(stats.occupied, stats.splatted + stats.closed + stats.cavities);
   EXPECT_TRUE(u.Occupied(d, h, w));
 }
@@ -368,7 +374,13 @@ TEST(VoxelizeTest, NpyFileIsAPlainNumpyArray) {
   }
   if (python.empty()) {
     std::remove(path.c_str());
-    GTEST_SKIP() << "no python3 with numpy: the numpy.load check did not run (header checked)";
+    // scripts/setup.sh installs python3-numpy, so a missing numpy is a broken setup, not a reason
+    // to pass; builds made without it can opt out explicitly.
+    if (std::getenv("HAIRGAN_ALLOW_NO_NUMPY") != nullptr) {
+      GTEST_SKIP() << "HAIRGAN_ALLOW_NO_NUMPY is set and there is no python3 with numpy";
+    }
+    FAIL() << "no python3 with numpy (scripts/setup.sh installs python3-numpy; set "
+              "HAIRGAN_ALLOW_NO_NUMPY=1 to skip this check)";
   }
   const std::string command = python + " -c \"" + script + "\" " + path;
   FILE* pipe = popen(command.c_str(), "r");

@@ -15,6 +15,7 @@
 #include "hairgan/core/model_space.h"
 #include "hairgan/io/png.h"
 #include "hairgan/photo/face.h"
+#include "hairgan/photo/growth_prior.h"
 #include "hairgan/photo/photo_to_maps.h"
 #include "hairgan/photo/read_photo.h"
 
@@ -286,19 +287,24 @@ TEST(PhotoToMaps, AstronautMaskCoversHairNotFace) {
 }
 
 TEST(PhotoToMaps, DirectionsFollowTheGrowthPrior) {
-  // On the hair above the eyes, the directed field points away from the crown or down: few
-  // pixels point up.
+  // The directed field agrees with the growth prior of the posed bust (the ambiguity was resolved
+  // against it; diffusion fills the unconfident pixels from the resolved ones), and the hair does
+  // not grow upwards: few pixels point up.
   const PhotoResult& r = Astronaut();
   const int s = r.aligned.width;
-  size_t n = 0, up = 0;
+  const DirectionField prior = GrowthPrior(PhotoOptions{}.prior, r.posed_bust, s);
+  size_t n = 0, up = 0, agree = 0;
   for (size_t i = 0; i < r.mask.size(); ++i) {
     if (!r.mask[i]) continue;
     ++n;
     if (r.directions.dy[i] > 0.7f) ++up;
+    agree += r.directions.dx[i] * prior.dx[i] + r.directions.dy[i] * prior.dy[i] > 0;
   }
   ASSERT_GT(n, 0u);
-  EXPECT_LT(static_cast<double>(up) / n, 0.15);
-  (void)s;
+  std::printf("directions: %.3f of the mask agree with the prior, %.3f point up\n",
+              double(agree) / n, double(up) / n);
+  EXPECT_GT(static_cast<double>(agree) / n, 0.99);  // measured 1.000
+  EXPECT_LT(static_cast<double>(up) / n, 0.15);     // measured 0.078
 }
 
 TEST(PhotoToMaps, UserMaskOverridesAndWrongSizeIsNamed) {

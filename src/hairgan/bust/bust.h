@@ -96,6 +96,9 @@ class Bust {
   std::vector<ScalpPoint> SampleScalp(int count, uint64_t seed) const;
   // Scalp region area in m².
   double ScalpArea() const;
+  // True when both busts use one shape object (Procedural with equal options while one is alive,
+  // or a posed copy), whatever their poses.
+  bool SharesShapeWith(const Bust& other) const { return shape_ == other.shape_; }
 
   // Implementation detail shared by the procedural and the mesh bust (defined in bust.cc).
   struct Shape;

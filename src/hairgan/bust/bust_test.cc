@@ -444,12 +444,14 @@ TEST(BustOptions, Checked) {
 TEST(BustProcedural, SharedAndConfigurable) {
   // The same options give the same shared shape (no rebuild); other options move the surface.
   const Bust a = Bust::Procedural();
+  EXPECT_TRUE(a.SharesShapeWith(Default()));
   EXPECT_EQ(a.Mesh().faces.size(), Default().Mesh().faces.size());
   BustOptions o;
   o.head_top_y = 1.90;
   o.shoulder_half_width = 0.25;
   o.mesh_resolution = 0.008;
   const Bust b = Bust::Procedural(o);
+  EXPECT_FALSE(b.SharesShapeWith(a));
   EXPECT_NEAR(b.SignedDistance({0, 1.90, -0.008}), 0, 1.5e-3);
   EXPECT_NEAR(Hit(b, {0.6, 1.45, -0.025}, {-1, 0, 0}).x(), 0.25, 0.006);
 }

@@ -229,8 +229,6 @@ TEST(GenerateHairstyle, FringeHangsOverForeheadAboveTheBrows) {
   EXPECT_EQ(below_brows, 0);
 }
 
-// Per family: length p50 and tip y p50 of 4 hairstyles lie in (about) the USC class's p10–p90
-// range, and the lateral spread |x| p90 within a few cm of the table (DESIGN.md §11).
 // Hair longer than the ears covers them: seen from the side, strands pass outside the ear, not
 // only outside the side of the head next to it. Per 4 mm cell of (y, z) over the right ear (where
 // the bust reaches beyond x = 9 cm: only the ear does) and over the head behind and in front of it,
@@ -306,6 +304,8 @@ TEST(GenerateHairstyle, FrizzBendsShortHairSmoothly) {
   EXPECT_LT(p90, 12.0);
 }
 
+// Per family: length p50 and tip y p50 of 4 hairstyles lie in (about) the USC class's p10–p90
+// range, and the lateral spread |x| p90 within a few cm of the table (DESIGN.md §11).
 TEST(GenerateHairstyle, FamilyStatisticsNearUscTable) {
   for (int f = 0; f < kFamilyCount; ++f) {
     HairModel all;

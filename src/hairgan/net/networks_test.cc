@@ -126,6 +126,10 @@ TEST_F(NetTest, DiscriminatorFeatures) {
   torch::Tensor yg = y.clone().requires_grad_(true);
   d->forward(x, yg).sum().backward();
   EXPECT_GT(yg.grad().abs().sum().item<float>(), 0.0f);
+  EXPECT_GT((d->forward(x, y) - d->forward(torch::rand_like(x), y)).abs().max().item<float>(),
+            0.0f);
+  EXPECT_GT((d->forward(x, y) - d->forward(x, torch::randn_like(y))).abs().max().item<float>(),
+            0.0f);
   EXPECT_THROW(d->forward(x, torch::zeros({2, 3, 12, 16, 8})), InvalidArgument);
 }
 

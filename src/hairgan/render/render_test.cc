@@ -410,11 +410,9 @@ TEST(Srgb, RoundTripAndKnownValues) {
 // Renders synthetic strand sets; with HAIRGAN_RENDER_PREVIEW_DIR set, writes them for a look.
 TEST(RenderStrands, SyntheticHairdoCoversItsSilhouette) {
   const HairModel hair = render_testing::SyntheticHairdo(4000, 60, 11);
-  const HairModel fan = render_testing::StrandFan(300, 60, 12);
   RenderOptions o;
   o.size = 512;
   const RenderResult r = RenderStrands(o, hair);
-  const RenderResult rf = RenderStrands(o, fan);
   // The hairdo's top (above the head centre, on the centre line) is densely covered.
   const ImageCamera camera(o.size);
   const Eigen::Vector2d top = camera.PointToPixel({0.0, 1.80, 0.0});
@@ -433,7 +431,6 @@ TEST(RenderStrands, SyntheticHairdoCoversItsSilhouette) {
   EXPECT_GT(falling, 0.95 * below);
   MaybeWritePreview("hairdo_color", r.color);
   MaybeWritePreview("hairdo_mask", r.mask);
-  MaybeWritePreview("fan_color", rf.color);
   Image dir(o.size, o.size, 3);
   for (int v = 0; v < o.size; ++v) {
     for (int u = 0; u < o.size; ++u) {
@@ -445,6 +442,9 @@ TEST(RenderStrands, SyntheticHairdoCoversItsSilhouette) {
   }
   MaybeWritePreview("hairdo_direction", dir);
   if (std::getenv("HAIRGAN_RENDER_PREVIEW_DIR") != nullptr) {
+    // A fan of strands, for a look only.
+    const RenderResult rf = RenderStrands(o, render_testing::StrandFan(300, 60, 12));
+    MaybeWritePreview("fan_color", rf.color);
     std::vector<Image> sheet = {r.color, dir, rf.color};
     for (int i = 0; i < 5; ++i) {
       Rng rng = Rng::ForTask(100, i);

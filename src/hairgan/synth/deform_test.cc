@@ -79,14 +79,18 @@ TEST(Deform, HiddenStrandsAndAgreeingMapsAreLeftAlone) {
   for (auto& s : hair.strands)
     for (auto& p : s) p.z() = 0.0f;  // 10 cm behind the slab's front: not visible
   const HairModel original = hair;
-  DeformStrandsToImage({}, UniformMap(256, 0.5), shape, nullptr, &hair);
-  EXPECT_EQ(hair.strands[0], original.strands[0]);
+  const DeformStats hidden = DeformStrandsToImage({}, UniformMap(256, 0.5), shape, nullptr, &hair);
+  EXPECT_EQ(hidden.strands_deformed, 0);
+  ASSERT_EQ(hair.strands.size(), original.strands.size());
+  for (size_t s = 0; s < hair.strands.size(); ++s) EXPECT_EQ(hair.strands[s], original.strands[s]);
   HairModel agree = VerticalStrands();
   const HairModel straight = agree;
   const DeformStats stats = DeformStrandsToImage({}, UniformMap(256, 0.0), shape, nullptr, &agree);
+  EXPECT_GT(stats.strands_deformed, 0);
   EXPECT_LT(stats.mean_angle_after, 1e-3);
-  for (size_t i = 0; i < agree.strands[0].size(); ++i)
-    EXPECT_LT((agree.strands[0][i] - straight.strands[0][i]).norm(), 1e-6);
+  for (size_t s = 0; s < agree.strands.size(); ++s)
+    for (size_t i = 0; i < agree.strands[s].size(); ++i)
+      EXPECT_LT((agree.strands[s][i] - straight.strands[s][i]).norm(), 1e-6);
   DeformOptions bad;
   bad.stay_weight = 0;
   EXPECT_THROW(bad.Check(), InvalidArgument);

@@ -36,13 +36,17 @@ TEST(Losses, GradientPenaltyMatchesFiniteDifferences) {
   const Preset& preset = GetPreset("tiny");
   net::Discriminator d(preset);
   d->to(torch::kDouble);
-  const torch::Tensor maps = torch::rand({1, 4, preset.image_size, preset.image_size}, torch::kDouble);
-  const torch::Tensor real = torch::randn({1, 3, preset.depth, preset.height, preset.width}, torch::kDouble);
+  const torch::Tensor maps =
+      torch::rand({1, 4, preset.image_size, preset.image_size}, torch::kDouble);
+  const torch::Tensor real =
+      torch::randn({1, 3, preset.depth, preset.height, preset.width}, torch::kDouble);
   const torch::Tensor fake = torch::randn_like(real);
   const double eps = 0.3;
   const torch::Tensor mixed = eps * real + (1 - eps) * fake;
-  const torch::Tensor gp = GradientPenalty(d, maps, real, fake, torch::tensor({eps}, torch::kDouble));
-  // Gradient by finite differences along 3 random unit directions u: (D(x+hu) − D(x−hu)) / 2h = g·u.
+  const torch::Tensor gp =
+      GradientPenalty(d, maps, real, fake, torch::tensor({eps}, torch::kDouble));
+  // Gradient by finite differences along 3 random unit directions u:
+  // (D(x+hu) − D(x−hu)) / 2h = g·u.
   torch::Tensor x = mixed.clone().requires_grad_(true);
   const torch::Tensor g = torch::autograd::grad({d->forward(maps, x).sum()}, {x})[0];
   torch::NoGradGuard no_grad;
@@ -50,7 +54,9 @@ TEST(Losses, GradientPenaltyMatchesFiniteDifferences) {
     torch::Tensor u = torch::randn_like(mixed);
     u /= u.norm();
     const double h = 1e-5;
-    const double fd = (d->forward(maps, mixed + h * u) - d->forward(maps, mixed - h * u)).item<double>() / (2 * h);
+    const double fd =
+        (d->forward(maps, mixed + h * u) - d->forward(maps, mixed - h * u)).item<double>() /
+        (2 * h);
     EXPECT_NEAR(fd, (g * u).sum().item<double>(), 1e-6 + 1e-4 * std::abs(fd));
   }
   // The penalty is (‖g‖ − 1)² of that gradient.
@@ -69,13 +75,21 @@ TEST(Losses, GeneratorLossGradientsReachTheGenerator) {
   const torch::Tensor fake = g->forward(maps);
   const GeneratorLoss l = ComputeGeneratorLoss(LossOptions{}, d, maps, real, fake);
   l.total.backward();
-  double grad_norm = 0;
-  for (const torch::Tensor& p : g->parameters()) grad_norm += p.grad().norm().item<double>();
-  EXPECT_GT(grad_norm, 0.0);
+  // Every generator parameter gets a gradient (not only some: a detached head would show here).
+  int reached = 0, total = 0;
+  for (const auto& p : g->named_parameters()) {
+    ++total;
+    const bool got = p.value().grad().defined() && p.value().grad().norm().item<double>() > 0;
+    reached += got;
+    EXPECT_TRUE(got) << p.key() << " got no gradient";
+  }
+  EXPECT_GT(total, 10);
+  EXPECT_EQ(reached, total);
   EXPECT_GT(l.content, 0.0);
   EXPECT_GT(l.style, 0.0);
   // α·content + β·style is the total when the adversarial term is off.
-  EXPECT_NEAR(l.total.item<double>(), 1e-2 * l.content + 5 * l.style, 1e-4 * l.total.item<double>());
+  EXPECT_NEAR(l.total.item<double>(), 1e-2 * l.content + 5 * l.style,
+              1e-4 * l.total.item<double>());
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/file_util.h"
@@ -90,13 +92,17 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
 // where strands from different roots cross and are foreshortened; the fringe; the cut ends over the
 // shoulders; the outline. The hanging sheets are mostly within 5°.
 struct AccuracyAtConfidence {
-  double coverage = 0, within5 = 0, within10 = 0;  // share of mask with C ≥ 0.5; accuracy there
+  int in_mask = 0;  // mask pixels with a strand direction (the reference)
+  double coverage = 0, within5 = 0, within10 = 0;  // share of those with C ≥ 0.5; accuracy there
   double seen_within5 = 0;  // within 5° of the render's seen orientation (all the hair seen)
 };
 
-AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
-                                             const std::vector<uint8_t>& mask,
+// Orients the render's colour image inside its hair mask (mask > 0.5) and compares with the
+// render's front-most strand direction; prints the numbers after `what`.
+AccuracyAtConfidence MeasureRenderedAccuracy(const std::string& what, const RenderResult& r,
                                              const OrientOptions& oo) {
+  std::vector<uint8_t> mask(r.mask.pixels.size());
+  for (size_t i = 0; i < mask.size(); ++i) mask[i] = r.mask.pixels[i] > 0.5f;
   const OrientationField f = EstimateOrientation(oo, r.color, mask);
   int in_mask = 0, confident = 0, good = 0, good10 = 0, good_seen = 0;
   for (size_t i = 0; i < mask.size(); ++i) {
@@ -115,15 +121,16 @@ AccuracyAtConfidence MeasureRenderedAccuracy(const RenderResult& r,
   }
   EXPECT_GT(confident, 500);
   AccuracyAtConfidence a;
+  a.in_mask = in_mask;
   a.coverage = double(confident) / std::max(1, in_mask);
   a.within5 = double(good) / std::max(1, confident);
   a.within10 = double(good10) / std::max(1, confident);
   a.seen_within5 = double(good_seen) / std::max(1, confident);
   std::printf(
-      "rendered long straight, q = %.2f, %d iterations%s, mask fill %.0f px: %d of %d mask pixels "
-      "confident (%.3f), within 5° %.3f (of the seen orientation %.3f), within 10° %.3f\n",
-      oo.normalize_quantile, oo.iterations, oo.quadrature ? ", quadrature" : "", oo.mask_fill_sigma,
-      confident, in_mask, a.coverage, a.within5, a.seen_within5, a.within10);
+      "%s, q = %.2f, %d iterations%s, mask fill %.0f px: %d of %d mask pixels confident (%.3f), "
+      "within 5° %.3f (of the seen orientation %.3f), within 10° %.3f\n",
+      what.c_str(), oo.normalize_quantile, oo.iterations, oo.quadrature ? ", quadrature" : "",
+      oo.mask_fill_sigma, confident, in_mask, a.coverage, a.within5, a.seen_within5, a.within10);
   return a;
 }
 
@@ -133,8 +140,7 @@ TEST(Pairs, RenderedHairstyleOrientationKeepsItsMeasuredAccuracy) {
   ro.size = 512;
   const Bust bust = Bust::Procedural();
   const RenderResult r = RenderStrands(ro, hair, &bust);
-  std::vector<uint8_t> mask(512 * 512);
-  for (size_t i = 0; i < mask.size(); ++i) mask[i] = r.mask.pixels[i] > 0.5f;
+  const std::string what = "rendered long straight";
   OrientOptions defaults;
   defaults.iterations = 3;
   OrientOptions by_max_options = defaults;
@@ -142,12 +148,12 @@ TEST(Pairs, RenderedHairstyleOrientationKeepsItsMeasuredAccuracy) {
   OrientOptions quadrature_options;
   quadrature_options.iterations = 1;
   quadrature_options.quadrature = true;
-  const AccuracyAtConfidence by_max = MeasureRenderedAccuracy(r, mask, by_max_options);
-  const AccuracyAtConfidence by_default = MeasureRenderedAccuracy(r, mask, defaults);
+  const AccuracyAtConfidence by_max = MeasureRenderedAccuracy(what, r, by_max_options);
+  const AccuracyAtConfidence by_default = MeasureRenderedAccuracy(what, r, defaults);
   OrientOptions filled_options = quadrature_options;
   filled_options.mask_fill_sigma = 4.0;
-  const AccuracyAtConfidence quadrature = MeasureRenderedAccuracy(r, mask, quadrature_options);
-  const AccuracyAtConfidence filled = MeasureRenderedAccuracy(r, mask, filled_options);
+  const AccuracyAtConfidence quadrature = MeasureRenderedAccuracy(what, r, quadrature_options);
+  const AccuracyAtConfidence filled = MeasureRenderedAccuracy(what, r, filled_options);
   EXPECT_GE(by_max.within5, 0.50);
   EXPECT_GE(by_max.within10, 0.72);
   EXPECT_LT(by_max.coverage, 0.12);  // the sparse confidence that q < 1 fixes
@@ -201,32 +207,14 @@ TEST(Pairs, RenderedSwirlOfStrandsIsFollowedWithinFiveDegrees) {
     RenderOptions ro = RandomRenderOptions(look_rng);
     ro.size = 512;
     const RenderResult r = RenderStrands(ro, hair);
-    std::vector<uint8_t> mask(512 * 512);
-    for (size_t i = 0; i < mask.size(); ++i) mask[i] = r.mask.pixels[i] > 0.5f;
-    for (const OrientOptions* oo : {&quadrature, &authors}) {
-      const OrientationField f = EstimateOrientation(*oo, r.color, mask);
-      int in_mask = 0, confident = 0, good = 0;
-      for (size_t i = 0; i < mask.size(); ++i) {
-        const double dx = r.direction.pixels[2 * i], dy = r.direction.pixels[2 * i + 1];
-        if (!mask[i] || (dx == 0 && dy == 0)) continue;
-        ++in_mask;
-        if (f.confidence[i] < 0.5f) continue;
-        ++confident;
-        good += UndirectedAngleDifference(f.angle[i], std::atan2(dy, dx)) < 5.0 * M_PI / 180;
-      }
-      const double within5 = double(good) / std::max(1, confident);
-      std::printf("swirl, look %d, %s: %d of %d mask pixels confident, within 5° %.3f\n", int(look),
-                  oo->quadrature ? "quadrature" : "authors' 3 iterations", confident, in_mask,
-                  within5);
-      EXPECT_GT(in_mask, 512 * 512 / 10);
-      if (oo->quadrature) {
-        EXPECT_GT(confident, in_mask / 2);
-        EXPECT_GE(within5, 0.90) << "look " << look;
-      } else {
-        EXPECT_GT(confident, in_mask / 4);
-        EXPECT_GE(within5, 0.76) << "look " << look;
-      }
-    }
+    const std::string what = "swirl, look " + std::to_string(look);
+    const AccuracyAtConfidence q = MeasureRenderedAccuracy(what, r, quadrature);
+    const AccuracyAtConfidence a = MeasureRenderedAccuracy(what, r, authors);
+    EXPECT_GT(q.in_mask, 512 * 512 / 10);
+    EXPECT_GT(q.coverage, 0.5) << what;
+    EXPECT_GE(q.within5, 0.90) << what;
+    EXPECT_GT(a.coverage, 0.25) << what;
+    EXPECT_GE(a.within5, 0.76) << what;
   }
 }
 

@@ -93,7 +93,7 @@ void AddPhotoCommand(CLI::App& app) {
   cmd->add_option("--mask-fill", args->options.orient.mask_fill_sigma,
                   "Fill outside the hair mask before orienting, sigma in pixels (hairgan orient "
                   "--mask-fill); 0 = off, as the shipped model's data")
-      ->default_val(0.0);
+      ->default_val(OrientOptions{}.mask_fill_sigma);
   cmd->add_option("--grabcut-size", args->options.mask.work_size,
                   "Resolution of the automatic mask's GrabCut, pixels, 64..1024")
       ->default_val(HairMaskOptions{}.work_size);

@@ -89,8 +89,8 @@ void WriteManifestFile(const std::string& path, const DatasetManifest& manifest)
 // "manifest.shard-III-of-NNN.json" (1-based III).
 std::string ManifestFileName(int shard_index, int shard_count);
 // Joins shard manifests of one dataset: same preset, seed, poses and orientation recipe required
-// (InvalidArgument otherwise);
-// samples are ordered by id, duplicates (same id) must be identical and are kept once.
+// (InvalidArgument otherwise); samples are ordered by id, duplicates (same id) must be identical
+// and are kept once.
 DatasetManifest MergeManifests(const std::vector<DatasetManifest>& shards);
 
 // min(count, size) indices spread evenly over [0, size): floor(i·size/n), i = 0 .. n−1. Manifests

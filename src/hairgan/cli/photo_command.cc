@@ -7,6 +7,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/mask_options.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
 #include "hairgan/core/threads.h"
@@ -28,9 +29,7 @@ void RunPhoto(const PhotoArgs& args) {
   const std::string dir = args.output + "/";
   WritePng(dir + "aligned.png", r.aligned);
   const int s = r.aligned.width;
-  Image mask(s, s, 1);
-  for (size_t i = 0; i < r.mask.size(); ++i) mask.pixels[i] = r.mask[i] ? 1.0f : 0.0f;
-  WritePng(dir + "mask.png", mask);
+  WriteAlignedMaskPng(dir + "mask.png", r.mask, s);
   WritePng(dir + "overlay.png", PhotoOverlay(r));
   if (!r.mask_seeds.labels.empty()) {
     // GrabCut seeds: black = background, white = hair, dark / light grey = probable ones.
@@ -49,8 +48,11 @@ void RunPhoto(const PhotoArgs& args) {
       r.alignment.clamped ? " (clamped)" : "", 1000 * r.alignment.landmark_rms_m);
   size_t hair = 0;
   for (uint8_t m : r.mask) hair += m != 0;
+  const std::string source =
+      r.mask_from_file ? std::string("from file, ") + MaskSpaceName(r.mask_space) + " space"
+                       : "automatic";
   std::printf("hair mask: %.1f %% of the %dx%d image (%s)\n", 100.0 * hair / r.mask.size(), s, s,
-              r.mask_from_file ? "from file" : "automatic");
+              source.c_str());
   double total = 0;
   for (const auto& [stage, seconds] : r.timings) {
     std::printf("  %-10s %7.3f s\n", stage.c_str(), seconds);
@@ -74,9 +76,7 @@ void AddPhotoCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output folder")->required();
   cmd->add_option("--preset", args->options.preset, "Size preset: paper (1024), cpu (512), tiny")
       ->default_val("cpu");
-  cmd->add_option("--mask", args->options.mask_path,
-                  "Hair mask PNG (> 127 = hair) of the aligned S x S size or of the photo's size, "
-                  "replacing the automatic mask");
+  AddUserMaskOptions(cmd, &args->options);
   cmd->add_option("--bust", args->bust_obj, "Bust OBJ in model space (default: procedural bust)");
   cmd->add_option("--predictor", args->options.face.predictor_path,
                   "dlib 68-landmark shape predictor file")

@@ -6,6 +6,7 @@
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/forward_options.h"
+#include "hairgan/cli/mask_options.h"
 #include "hairgan/cli/synthesis_options.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/progress.h"
@@ -79,9 +80,7 @@ void AddReconstructCommand(CLI::App& app) {
   cmd->add_option("--model", o.model_path,
                   "Generator model file (default: the shipped models/hairgan-cpu.pt, or "
                   "$HAIRGAN_MODEL)");
-  cmd->add_option("--mask", o.photo.mask_path,
-                  "Hair mask PNG replacing the automatic one (white = hair; the size of the photo "
-                  "or of the aligned image, e.g. an edited mask.png of an earlier run)");
+  AddUserMaskOptions(cmd, &o.photo);
   cmd->add_option("--bust", args->bust_obj,
                   "Bust OBJ in model space (default: the procedural bust)");
   cmd->add_option("--formats", args->formats,

@@ -1,6 +1,7 @@
 #include "hairgan/io/png.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,46 @@
 #include "hairgan/core/file_util.h"
 
 namespace hairgan {
+namespace {
 
-void WritePng(const std::string& path, const Image& image) {
+constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+uint32_t ReadBigEndian(const uint8_t* p) {
+  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
+}
+
+void AppendBigEndian(uint32_t value, std::vector<uint8_t>* out) {
+  for (int shift = 24; shift >= 0; shift -= 8) out->push_back(static_cast<uint8_t>(value >> shift));
+}
+
+// One tEXt chunk: length, type, keyword NUL text, CRC-32 of type and data.
+std::vector<uint8_t> TextChunk(const std::string& path, const std::string& keyword,
+                               const std::string& text) {
+  const bool keyword_ok = !keyword.empty() && keyword.size() <= 79 && keyword.front() != ' ' &&
+                          keyword.back() != ' ' &&
+                          std::all_of(keyword.begin(), keyword.end(), [](char c) {
+                            const auto u = static_cast<unsigned char>(c);
+                            return (u >= 32 && u <= 126) || u >= 161;
+                          });
+  CheckArgument(keyword_ok,
+                path + ": PNG text keyword '" + keyword + "' is not 1-79 printable characters");
+  CheckArgument(text.find('\0') == std::string::npos,
+                path + ": PNG text of '" + keyword + "' holds a NUL");
+  std::vector<uint8_t> data = {'t', 'E', 'X', 't'};
+  data.insert(data.end(), keyword.begin(), keyword.end());
+  data.push_back(0);
+  data.insert(data.end(), text.begin(), text.end());
+  std::vector<uint8_t> chunk;
+  AppendBigEndian(static_cast<uint32_t>(data.size() - 4), &chunk);
+  chunk.insert(chunk.end(), data.begin(), data.end());
+  AppendBigEndian(static_cast<uint32_t>(crc32(0, data.data(), static_cast<uInt>(data.size()))),
+                  &chunk);
+  return chunk;
+}
+
+}  // namespace
+
+void WritePng(const std::string& path, const Image& image, const PngText& text) {
   CheckArgument(image.channels >= 1 && image.channels <= 4,
                 path + ": PNG needs 1 to 4 channels, got " + std::to_string(image.channels));
   CheckArgument(image.width > 0 && image.height > 0, path + ": empty image");
@@ -37,6 +76,14 @@ void WritePng(const std::string& path, const Image& image) {
   if (!png_image_write_to_memory(&png, encoded.data(), &size, 0, bytes.data(), 0, nullptr)) {
     throw IoError(path + ": PNG encoding failed: " + png.message);
   }
+  encoded.resize(size);
+  // The text goes right after IHDR (signature 8 bytes + IHDR chunk 25 bytes).
+  constexpr size_t kAfterHeader = 8 + 25;
+  for (const auto& [keyword, value] : text) {
+    const std::vector<uint8_t> chunk = TextChunk(path, keyword, value);
+    encoded.insert(encoded.begin() + kAfterHeader, chunk.begin(), chunk.end());
+  }
+  size = encoded.size();
   AtomicWrite(path, [&](std::ostream& out) {
     out.write(reinterpret_cast<const char*>(encoded.data()), static_cast<std::streamsize>(size));
   });
@@ -53,7 +100,8 @@ Image ReadPng(const std::string& path) {
   int channels = PNG_IMAGE_SAMPLE_CHANNELS(png.format);
   static const png_uint_32 formats[] = {PNG_FORMAT_GRAY, PNG_FORMAT_GA, PNG_FORMAT_RGB,
                                         PNG_FORMAT_RGBA};
-  if (png.format & PNG_FORMAT_FLAG_COLORMAP) channels = (png.format & PNG_FORMAT_FLAG_ALPHA) ? 4 : 3;
+  if (png.format & PNG_FORMAT_FLAG_COLORMAP)
+    channels = (png.format & PNG_FORMAT_FLAG_ALPHA) ? 4 : 3;
   png.format = formats[channels - 1];
   std::vector<uint8_t> bytes(PNG_IMAGE_SIZE(png));
   if (!png_image_finish_read(&png, nullptr, bytes.data(), 0, nullptr)) {
@@ -64,6 +112,28 @@ Image ReadPng(const std::string& path) {
   Image image(static_cast<int>(png.width), static_cast<int>(png.height), channels);
   for (size_t i = 0; i < bytes.size(); ++i) image.pixels[i] = bytes[i] / 255.0f;
   return image;
+}
+
+PngText ReadPngText(const std::string& path) {
+  const std::vector<uint8_t> file = ReadFileBytes(path);
+  if (file.size() < 8 || !std::equal(kSignature, kSignature + 8, file.begin()))
+    throw FormatError(path, 0, "not a PNG file (no PNG signature)");
+  PngText text;
+  size_t at = 8;
+  while (at + 12 <= file.size()) {
+    const uint32_t length = ReadBigEndian(&file[at]);
+    if (length > file.size() - at - 12)
+      throw FormatError(path, static_cast<int64_t>(at), "PNG chunk runs past the end of the file");
+    const std::string type(file.begin() + at + 4, file.begin() + at + 8);
+    if (type == "IEND") break;
+    if (type == "tEXt") {
+      const auto begin = file.begin() + at + 8, end = begin + length;
+      const auto nul = std::find(begin, end, uint8_t{0});
+      if (nul != end) text[std::string(begin, nul)] = std::string(nul + 1, end);
+    }
+    at += 12 + length;
+  }
+  return text;
 }
 
 }  // namespace hairgan

@@ -7,6 +7,7 @@ add_library(hairgan_photo
   hair_mask.cc
   photo_to_maps.cc
   read_photo.cc
+  user_mask.cc
 )
 target_include_directories(hairgan_photo PUBLIC ${HAIRGAN_SRC} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(hairgan_photo
@@ -14,7 +15,7 @@ target_link_libraries(hairgan_photo
   PRIVATE ${OpenCV_LIBS} dlib::dlib)
 
 hairgan_add_test(hairgan_photo_test
-  SOURCES align_test.cc growth_prior_test.cc hair_mask_test.cc photo_test.cc
+  SOURCES align_test.cc growth_prior_test.cc hair_mask_test.cc photo_test.cc user_mask_test.cc
   LIBS hairgan_photo hairgan_io ${OpenCV_LIBS})
 if(TARGET hairgan_photo_test)
   target_compile_definitions(hairgan_photo_test PRIVATE

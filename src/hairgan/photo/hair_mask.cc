@@ -243,26 +243,4 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
   return mask;
 }
 
-std::vector<uint8_t> ReadMaskPng(const std::string& path, int size, int photo_width,
-                                 int photo_height, bool* is_photo_size) {
-  const Image picture = ReadPng(path);
-  const bool aligned_size = picture.width == size && picture.height == size;
-  const bool photo_size = picture.width == photo_width && picture.height == photo_height;
-  if (!aligned_size && !photo_size)
-    throw InvalidArgument(path + ": hair mask of " + std::to_string(picture.width) + "x" +
-                          std::to_string(picture.height) + " pixels fits neither the aligned " +
-                          "model-space image (" + std::to_string(size) + "x" +
-                          std::to_string(size) + ") nor the photo (" + std::to_string(photo_width) +
-                          "x" + std::to_string(photo_height) + ")");
-  *is_photo_size = !aligned_size;
-  const size_t n = static_cast<size_t>(picture.width) * picture.height;
-  std::vector<uint8_t> mask(n);
-  for (size_t i = 0; i < n; ++i) {
-    const float* p = &picture.pixels[i * picture.channels];
-    const float grey = picture.channels >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
-    mask[i] = grey > 127.5f / 255.0f;
-  }
-  return mask;
-}
-
 }  // namespace hairgan

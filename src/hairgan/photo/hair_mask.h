@@ -21,7 +21,7 @@
 // `max_hole_fraction` of the hair area are filled, the face stays excluded, and the mask is brought
 // back to full size through a smoothed up-sampling (bilinear of the blurred low-resolution mask,
 // threshold ½). Fails (the mask is then wrong, not an error) on bald heads (the crown seed is not
-// hair), hair of the background's colour, and headwear; `mask_path` (PhotoOptions) overrides it.
+// hair), hair of the background's colour, and headwear; `mask_path` (PhotoOptions, photo/user_mask.h) overrides it.
 #pragma once
 
 #include <Eigen/Core>
@@ -71,13 +71,5 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
                                       const std::vector<float>& bust_depth,
                                       const std::vector<uint8_t>& coverage = {},
                                       HairMaskSeeds* seeds = nullptr);
-
-// Reads a user mask PNG (grey or colour; > 127 = hair, on the luminance) for an S × S aligned
-// image or for the original photo (photo_width × photo_height, then warped by `warp`, a function
-// applied by the caller): returns the bytes and sets *is_photo_size. When both sizes are equal the
-// mask is taken as the aligned image's. Throws IoError / FormatError
-// naming the file, InvalidArgument naming the file and all three sizes when its size is neither.
-std::vector<uint8_t> ReadMaskPng(const std::string& path, int size, int photo_width,
-                                 int photo_height, bool* is_photo_size);
 
 }  // namespace hairgan

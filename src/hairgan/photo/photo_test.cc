@@ -14,10 +14,12 @@
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/io/png.h"
+#include "hairgan/photo/align.h"
 #include "hairgan/photo/face.h"
 #include "hairgan/photo/growth_prior.h"
 #include "hairgan/photo/photo_to_maps.h"
 #include "hairgan/photo/read_photo.h"
+#include "hairgan/photo/user_mask.h"
 
 namespace hairgan {
 namespace {
@@ -317,13 +319,18 @@ TEST(PhotoToMaps, UserMaskOverridesAndWrongSizeIsNamed) {
   WritePng(path, mask);
   PhotoOptions options;
   options.mask_path = path;
+  // The astronaut is 512 × 512 = S itself: an unmarked mask of that size is the photo's, so the
+  // aligned one must be said.
+  options.mask_space = MaskSpace::kAligned;
   const PhotoResult r = PhotoToMaps(options, kAstronaut, TestBust());
   EXPECT_TRUE(r.mask_from_file);
+  EXPECT_EQ(r.mask_space, MaskSpace::kAligned);
   EXPECT_NEAR(Fraction(r.mask), 100.0 * 200 / (s * s), 1e-9);
 
   const std::string wrong = TempPath("mask_wrong.png");
   WritePng(wrong, Image(100, 50, 1, 1.0f));
   options.mask_path = wrong;
+  options.mask_space = MaskSpace::kAuto;
   const std::string message = ErrorMessage([&] { PhotoToMaps(options, kAstronaut, TestBust()); });
   EXPECT_NE(message.find(wrong), std::string::npos) << message;
   EXPECT_NE(message.find("100x50"), std::string::npos) << message;
@@ -359,6 +366,60 @@ TEST(PhotoToMaps, PhotoSizedMaskIsWarped) {
         EXPECT_EQ(r.mask[static_cast<size_t>(v) * s + u], 0) << u << "," << v;
       }
     }
+}
+
+// IoU of two masks of the same size.
+double MaskIou(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  size_t both = 0, either = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    both += a[i] && b[i];
+    either += a[i] || b[i];
+  }
+  return either ? double(both) / either : 0.0;
+}
+
+TEST(PhotoToMaps, PhotoSizedMaskOfAnSBySPhotoLandsOnTheHair) {
+  // A mask painted over a photo that is S × S itself (512² at the cpu preset, 1024² at the paper
+  // preset) is warped like the photo, not taken as the aligned image's: it lands on the hair.
+  for (const char* preset : {"cpu", "paper"}) {
+    PhotoOptions options;
+    options.preset = preset;
+    const int s = GetPreset(preset).image_size;
+    cv::Mat picture = cv::imread(kAstronaut);
+    if (picture.cols != s) cv::resize(picture, picture, cv::Size(s, s), 0, 0, cv::INTER_CUBIC);
+    const std::string photo = TempPath(std::string("astronaut_") + preset + ".png");
+    cv::imwrite(photo, picture);
+    const PhotoResult automatic = PhotoToMaps(options, photo, TestBust());
+    // The automatic hair mask carried into the photo's pixels (nearest aligned pixel).
+    Image painted(s, s, 1, 0.0f);
+    for (int y = 0; y < s; ++y)
+      for (int x = 0; x < s; ++x) {
+        const Eigen::Vector2d m = automatic.alignment.PhotoToModel({x + 0.5, y + 0.5});
+        const int u = static_cast<int>(std::floor(m.x())), v = static_cast<int>(std::floor(m.y()));
+        if (u >= 0 && v >= 0 && u < s && v < s && automatic.mask[static_cast<size_t>(v) * s + u])
+          painted.at(x, y) = 1.0f;
+      }
+    const std::string photo_mask = TempPath(std::string("painted_") + preset + ".png");
+    WritePng(photo_mask, painted);
+    options.mask_path = photo_mask;
+    const PhotoResult from_photo = PhotoToMaps(options, photo, TestBust());
+    EXPECT_EQ(from_photo.mask_space, MaskSpace::kPhoto) << preset;
+    // The same mask given the other way: warped here, written as hairgan's aligned mask.png.
+    std::vector<uint8_t> photo_bytes(static_cast<size_t>(s) * s);
+    for (size_t i = 0; i < photo_bytes.size(); ++i) photo_bytes[i] = painted.pixels[i] > 0.5f;
+    const std::string aligned_mask = TempPath(std::string("aligned_") + preset + ".png");
+    WriteAlignedMaskPng(aligned_mask,
+                        WarpMaskToModelSpace(photo_bytes, s, s, automatic.alignment, s), s);
+    options.mask_path = aligned_mask;
+    const PhotoResult from_aligned = PhotoToMaps(options, photo, TestBust());
+    EXPECT_EQ(from_aligned.mask_space, MaskSpace::kAligned) << preset;
+    const double same = MaskIou(from_photo.mask, from_aligned.mask);
+    const double on_hair = MaskIou(from_photo.mask, automatic.mask);
+    std::printf("%s (S = %d): IoU photo-space vs aligned %.4f, vs the automatic mask %.4f\n",
+                preset, s, same, on_hair);
+    EXPECT_GE(same, 0.99) << preset;
+    EXPECT_GE(on_hair, 0.95) << preset;
+  }
 }
 
 }  // namespace

@@ -70,11 +70,12 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   r.bust_depth = BustDepthMap(r.posed_bust, s);
   timer.Done("depth");
   if (!options.mask_path.empty()) {
-    bool photo_size = false;
-    std::vector<uint8_t> user =
-        ReadMaskPng(options.mask_path, s, photo.width, photo.height, &photo_size);
-    r.mask = photo_size ? WarpMaskToModelSpace(user, photo.width, photo.height, r.alignment, s)
-                        : std::move(user);
+    UserMask user =
+        ReadUserMask(options.mask_path, options.mask_space, s, photo.width, photo.height);
+    r.mask = user.space == MaskSpace::kPhoto
+                 ? WarpMaskToModelSpace(user.pixels, photo.width, photo.height, r.alignment, s)
+                 : std::move(user.pixels);
+    r.mask_space = user.space;
     r.mask_from_file = true;
   } else {
     r.mask = EstimateHairMask(options.mask, r.aligned, r.aligned_landmarks, r.bust_depth,

@@ -26,6 +26,7 @@
 #include "hairgan/photo/face.h"
 #include "hairgan/photo/growth_prior.h"
 #include "hairgan/photo/hair_mask.h"
+#include "hairgan/photo/user_mask.h"
 
 namespace hairgan {
 
@@ -34,9 +35,11 @@ struct PhotoOptions {
   FaceOptions face;
   AlignOptions align;
   HairMaskOptions mask;
-  // A user hair mask PNG (> 127 = hair) replacing the automatic one: of the aligned S × S size or
-  // of the original photo's size (then warped like the photo); "" = automatic.
+  // A user hair mask PNG (> 127 = hair) replacing the automatic one; "" = automatic.
   std::string mask_path;
+  // Its space (photo/user_mask.h): the photo's pixels (warped like the photo) or the aligned
+  // S × S image; kAuto = the file's own mark, else the photo's size, else S × S.
+  MaskSpace mask_space = MaskSpace::kAuto;
   // The 68 landmarks (dlib order, photo pixels) when the caller has them (e.g. a rendered portrait
   // in tests, or landmarks fixed by hand): face detection is skipped and face_count is 1. Empty =
   // detect.
@@ -55,6 +58,7 @@ struct PhotoResult {
   std::vector<uint8_t> coverage;  // S·S, 1 where the aligned image lies inside the photo
   std::vector<uint8_t> mask;      // S·S hair mask [v·S + u], 1 = hair
   bool mask_from_file = false;    // mask_path was used
+  MaskSpace mask_space = MaskSpace::kAuto;  // the space it was read in (kAuto when not from file)
   HairMaskSeeds mask_seeds;       // GrabCut seeds (empty when mask_from_file)
   Maps x;                         // [4, S, S], DESIGN.md §3
   FaceDetection face;             // in photo pixels
@@ -72,7 +76,7 @@ struct PhotoResult {
 
 // The chain of the header comment. `bust` is the unposed bust (Bust::Procedural() or an OBJ).
 // Errors: ReadPhoto's (IoError / FormatError naming the file), DetectFace's (FaceNotFound "no face
-// found in PHOTO", InvalidArgument for a too small photo or face, with sizes), ReadMaskPng's
+// found in PHOTO", InvalidArgument for a too small photo or face, with sizes), ReadUserMask's
 // (wrong size: InvalidArgument naming the file and the sizes), InvalidArgument for options.
 PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_path,
                         const Bust& bust);

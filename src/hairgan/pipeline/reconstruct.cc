@@ -51,13 +51,6 @@ std::string ExecutableFolder() {
   return error ? std::string() : exe.parent_path().string();
 }
 
-// A one-channel byte mask as a grey picture (white = hair).
-Image MaskImage(const std::vector<uint8_t>& mask, int size) {
-  Image image(size, size, 1);
-  for (size_t i = 0; i < mask.size(); ++i) image.pixels[i] = mask[i] ? 1.0f : 0.0f;
-  return image;
-}
-
 // One channel of X as a grey picture.
 Image MapChannel(const Maps& x, int channel) {
   Image image(x.width, x.height, 1);
@@ -308,7 +301,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
       WriteNpy(path("x.npy"), {4, s, s}, bytes.data());
     }
     WritePng(path("aligned.png"), r.photo.aligned);
-    WritePng(path("mask.png"), MaskImage(r.photo.mask, s));
+    WriteAlignedMaskPng(path("mask.png"), r.photo.mask, s);
     const Image orientation = DirectionColorView(r.photo.directions, r.photo.mask);
     WritePng(path("orientation.png"), orientation);
     WritePng(path("confidence.png"), MapChannel(r.photo.x, 2));

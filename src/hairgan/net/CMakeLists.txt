@@ -4,13 +4,14 @@ add_library(hairgan_net
   inference.cc
   model_file.cc
   networks.cc
+  tfjs_graph.cc
 )
 target_include_directories(hairgan_net PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_net PUBLIC hairgan_core ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 target_compile_options(hairgan_net PRIVATE ${TORCH_CXX_FLAGS})
 
 hairgan_add_test(hairgan_net_test
-  SOURCES networks_test.cc conv3d_direct_test.cc model_file_test.cc
+  SOURCES networks_test.cc conv3d_direct_test.cc model_file_test.cc tfjs_graph_test.cc
   LIBS hairgan_net)
 
 if(HAIRGAN_BUILD_BENCH)

@@ -34,6 +34,7 @@ enum class OpKind {
   kRelu,
   kRelu6,
   kSigmoid,
+  kForward,  // an Add folded into the conv before it: passes that conv's value on
 };
 
 const std::unordered_map<std::string, OpKind>& KnownOps() {
@@ -161,6 +162,7 @@ struct TfjsGraphModel::Step {
   bool align_corners = false, half_pixel_centers = false;
   torch::Tensor constant;  // Const: the value (TF layout)
   torch::Tensor weight;    // convs whose filter is a Const: the filter in libtorch's layout
+  torch::Tensor bias;      // convs: the per-channel Const of the Add that follows, folded in
 };
 
 std::map<std::string, torch::Tensor> ReadTfjsWeights(const json& manifest,
@@ -455,7 +457,7 @@ Value Execute(const TfjsGraphModel::Step& s, const std::vector<Value>& values) {
         sym = {pads[0], pads[2]};
       else
         padded = PadNchw(x, pads);
-      return {torch::conv2d(padded, w, {}, {s.stride_h, s.stride_w}, sym,
+      return {torch::conv2d(padded, w, s.bias, {s.stride_h, s.stride_w}, sym,
                             {s.dilation_h, s.dilation_w}, depthwise ? x.size(1) : 1),
               true};
     }
@@ -544,6 +546,8 @@ Value Execute(const TfjsGraphModel::Step& s, const std::vector<Value>& values) {
       return {torch::clamp(in(0).tensor, 0.0, 6.0), in(0).nchw};
     case OpKind::kSigmoid:
       return {torch::sigmoid(in(0).tensor), in(0).nchw};
+    case OpKind::kForward:
+      return in(0);
   }
   return {};
 }
@@ -797,6 +801,31 @@ TfjsGraphModel TfjsGraphModel::Load(const std::string& json_path) {
         break;
     }
     steps.push_back(step);
+  }
+
+  // Fold "Add(conv, per-channel const)" into the conv's bias (the selfie model has 53 of them): one
+  // pass over the activation less each. Only where the conv's value has no other use.
+  std::vector<int> uses(order.size(), 0);
+  for (const auto& step : steps)
+    for (int i : step->inputs) ++uses[i];
+  for (int o : outputs) ++uses[slot[o]];
+  for (const auto& add : steps) {
+    if (add->kind != OpKind::kAdd) continue;
+    for (int side = 0; side < 2; ++side) {
+      const int conv = add->inputs[side], other = add->inputs[1 - side];
+      Step& c = *steps[conv];
+      const Step& b = *steps[other];
+      if ((c.kind != OpKind::kConv2D && c.kind != OpKind::kDepthwiseConv2D) || uses[conv] != 1 ||
+          !c.weight.defined() || c.bias.defined() || b.kind != OpKind::kConst ||
+          b.constant.scalar_type() != torch::kFloat || b.constant.dim() < 1 ||
+          b.constant.numel() != c.weight.size(0) ||
+          b.constant.size(b.constant.dim() - 1) != c.weight.size(0))
+        continue;
+      c.bias = b.constant.reshape({-1}).contiguous();
+      add->kind = OpKind::kForward;
+      add->inputs = {conv};
+      break;
+    }
   }
 
   // Free every value after its last use (outputs are kept).

@@ -42,8 +42,9 @@
 // file's order need not be one), on float32 CPU torch tensors with libtorch's functional ops.
 // Tensors at the graph boundary are NHWC as in TF; inside, every 4-D activation is held as a
 // logical-NCHW libtorch tensor (channels-last in memory) and constants are converted on use.
-// Intermediate values are freed after their last use. Threads: at::set_num_threads(ThreadCount())
-// (core/threads.h) on every Run.
+// An Add of a per-channel Const right after a conv whose value has no other use is folded into that
+// conv's bias. Intermediate values are freed after their last use. Threads:
+// at::set_num_threads(ThreadCount()) (core/threads.h) on every Run.
 #pragma once
 
 #include <torch/torch.h>
@@ -90,7 +91,8 @@ class TfjsGraphModel {
   const std::string& input_name() const { return input_name_; }
   // The Placeholder's shape (−1 = any size), e.g. {1, 256, 256, 3}; empty when it has none.
   const std::vector<int64_t>& input_shape() const { return input_shape_; }
-  // The signature's outputs (":0" stripped) or, without a signature, the nodes no other node uses.
+  // The signature's outputs (":0" stripped, in name order) or, without a signature, the nodes no
+  // other node uses (in file order).
   const std::vector<std::string>& output_names() const { return output_names_; }
   // Number of nodes in the file, and of those executed (the outputs' ancestors, Consts included).
   int node_count() const { return node_count_; }

@@ -624,6 +624,31 @@ TEST(TfjsGraph, ParsesOrderSignatureAndControlInputs) {
   EXPECT_LE(MaxAbsDiff(two[1], torch::sigmoid(x)), 1e-6);
 }
 
+TEST(TfjsGraph, BiasAddFoldedIntoConvOnlyWhereSafe) {
+  torch::manual_seed(9);
+  const torch::Tensor x = Random({1, 6, 5, 3}), f = Random({3, 3, 3, 4}), b = Random({1, 1, 1, 4});
+  const torch::Tensor conv =
+      ReferenceConv(x, f, 2, 2, 1, 1, ReferencePads("SAME", 6, 5, 3, 3, 2, 2), false);
+  for (bool conv_also_output : {false, true}) {
+    SCOPED_TRACE(conv_also_output ? "conv also an output (not folded)" : "folded");
+    TestGraph g;
+    g.Placeholder("x", {1, 6, 5, 3});
+    g.ConstFloat("f", f);
+    g.ConstFloat("b", b);  // [1, 1, 1, C]: folded like [C]
+    g.Op("conv", "Conv2D", {"x", "f"},
+         {{"strides", IntList({1, 2, 2, 1})}, {"padding", Str("SAME")}});
+    g.Op("biased", "AddV2", {"b", "conv"});
+    json outputs = {{"biased:0", json::object()}};
+    if (conv_also_output) outputs["conv:0"] = json::object();
+    g.signature = {{"outputs", outputs}};
+    const std::vector<torch::Tensor> out =
+        TfjsGraphModel::Load(g.Write(conv_also_output ? "fold_no" : "fold_yes")).Run(x);
+    ASSERT_EQ(out.size(), conv_also_output ? 2u : 1u);
+    EXPECT_LE(MaxAbsDiff(out[0], conv + b), 1e-4);
+    if (conv_also_output) EXPECT_LE(MaxAbsDiff(out[1], conv), 1e-4);
+  }
+}
+
 // ---- errors ----
 
 // Expects `body` to throw E whose message contains every one of `parts`.

@@ -23,7 +23,20 @@ struct ImageMetrics {
   int64_t input_pixels = 0, rendered_pixels = 0, both_pixels = 0, compared_pixels = 0;
 };
 
-// Throws InvalidArgument when the arrays' sizes differ.
+// Agreement of a predicted mask P with a reference mask M (non-zero = set, same size).
+struct MaskMetrics {
+  double iou = 0;        // |M ∩ P| / |M ∪ P|  (1 when both are empty)
+  double precision = 0;  // |M ∩ P| / |P|      (1 when P is empty)
+  double recall = 0;     // |M ∩ P| / |M|      (1 when M is empty)
+  int64_t reference_pixels = 0, predicted_pixels = 0, both_pixels = 0;
+};
+
+// Throws InvalidArgument when the sizes differ.
+MaskMetrics CompareMasks(const std::vector<uint8_t>& reference,
+                         const std::vector<uint8_t>& predicted);
+
+// Throws InvalidArgument when the arrays' sizes differ. The silhouette figures are
+// CompareMasks(input_mask, rendered_mask).
 ImageMetrics CompareImages(const std::vector<uint8_t>& input_mask,
                            const std::vector<float>& input_dx, const std::vector<float>& input_dy,
                            const std::vector<uint8_t>& rendered_mask,

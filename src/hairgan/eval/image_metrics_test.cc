@@ -46,5 +46,21 @@ TEST(CompareImages, EmptyAndMismatched) {
   EXPECT_THROW(CompareImages({1}, {0}, {0}, {1, 0}, {0}, {0}), InvalidArgument);
 }
 
+TEST(CompareMasks, KnownAnswerAndEmpty) {
+  const MaskMetrics m = CompareMasks({1, 1, 1, 0, 0}, {0, 1, 1, 1, 0});
+  EXPECT_EQ(m.reference_pixels, 3);
+  EXPECT_EQ(m.predicted_pixels, 3);
+  EXPECT_EQ(m.both_pixels, 2);
+  EXPECT_NEAR(m.iou, 0.5, 1e-12);
+  EXPECT_NEAR(m.precision, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(m.recall, 2.0 / 3, 1e-12);
+  const MaskMetrics none = CompareMasks({1, 1, 0, 0}, {0, 0, 0, 0});  // nothing predicted
+  EXPECT_EQ(none.iou, 0.0);
+  EXPECT_EQ(none.precision, 1.0);
+  EXPECT_EQ(none.recall, 0.0);
+  EXPECT_EQ(CompareMasks({0, 0}, {0, 0}).iou, 1.0);
+  EXPECT_THROW(CompareMasks({1}, {1, 0}), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace hairgan

@@ -1,0 +1,163 @@
+#include "hairgan/photo/person_matte.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <opencv2/imgproc.hpp>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/net/tfjs_graph.h"
+
+#ifndef HAIRGAN_SOURCE_DIR
+#define HAIRGAN_SOURCE_DIR ""
+#endif
+#ifndef HAIRGAN_INSTALL_DATADIR
+#define HAIRGAN_INSTALL_DATADIR ""
+#endif
+
+namespace hairgan {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kModelName = "selfie.json";
+constexpr const char* kSetupHint = "install it with `bash scripts/setup.sh`";
+
+std::string ExecutableFolder() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  return error ? std::string() : exe.parent_path().string();
+}
+
+struct LoadedMatteModel {
+  net::TfjsGraphModel graph;
+  int size = 0;  // S of the [1, S, S, 3] input
+};
+
+// Process-wide cache of loaded models, by path.
+std::shared_ptr<const LoadedMatteModel> CachedModel(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const LoadedMatteModel>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto it = cache.find(path); it != cache.end()) return it->second;
+  if (!fs::is_regular_file(path))
+    throw IoError("person matte model not found: " + path + " (" + kSetupHint +
+                  ", or set HAIRGAN_PERSON_MATTE_MODEL to the path of selfie.json)");
+  auto model = std::make_shared<LoadedMatteModel>();
+  try {
+    model->graph = net::TfjsGraphModel::Load(path);
+  } catch (const FormatError& e) {
+    // e.what() is "<json>: <problem>"; keep the file and add how to repair it.
+    std::string problem = e.what();
+    if (problem.rfind(e.path() + ": ", 0) == 0) problem = problem.substr(e.path().size() + 2);
+    throw FormatError(e.path(), e.offset(),
+                      problem + " (a damaged person matte model: reinstall it with `bash " +
+                          "scripts/setup.sh`)");
+  } catch (const IoError& e) {
+    throw IoError(std::string(e.what()) + " (person matte model; " + kSetupHint + ")");
+  }
+  const std::vector<int64_t>& shape = model->graph.input_shape();
+  if (shape.size() != 4 || shape[1] <= 0 || shape[1] != shape[2] || shape[3] != 3 ||
+      (shape[0] != 1 && shape[0] != -1) || model->graph.output_names().size() != 1)
+    throw FormatError(path, -1,
+                      "not a person matte model: needs one [1, S, S, 3] input and one output");
+  model->size = static_cast<int>(shape[1]);
+  cache.emplace(path, model);
+  return model;
+}
+
+}  // namespace
+
+void PersonMatteOptions::Check() const {
+  CheckArgument(pad_value >= 0 && pad_value <= 1,
+                "person matte pad_value must be in [0, 1], got " + std::to_string(pad_value));
+}
+
+std::vector<std::string> PersonMatteModelCandidates() {
+  std::vector<std::string> out;
+  if (const char* env = std::getenv("HAIRGAN_PERSON_MATTE_MODEL"); env && *env) out.push_back(env);
+  const std::string exe = ExecutableFolder();
+  if (!exe.empty()) out.push_back((fs::path(exe).parent_path() / "models" / kModelName).string());
+  if (*HAIRGAN_SOURCE_DIR)
+    out.push_back((fs::path(HAIRGAN_SOURCE_DIR) / "models" / kModelName).string());
+  if (*HAIRGAN_INSTALL_DATADIR)
+    out.push_back((fs::path(HAIRGAN_INSTALL_DATADIR) / "hairgan" / "models" / kModelName).string());
+  return out;
+}
+
+std::string PersonMatteModelPath(const PersonMatteOptions& options) {
+  if (!options.model_path.empty()) return options.model_path;
+  const std::vector<std::string> candidates = PersonMatteModelCandidates();
+  for (const std::string& c : candidates)
+    if (fs::is_regular_file(c)) return c;
+  return candidates.empty() ? std::string("models/") + kModelName : candidates.front();
+}
+
+void LoadPersonMatteModel(const PersonMatteOptions& options) {
+  options.Check();
+  CachedModel(PersonMatteModelPath(options));
+}
+
+PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& rgb_photo) {
+  options.Check();
+  CheckArgument(
+      rgb_photo.width > 0 && rgb_photo.height > 0 && rgb_photo.channels == 3 &&
+          rgb_photo.pixels.size() == static_cast<size_t>(rgb_photo.width) * rgb_photo.height * 3,
+      "ComputePersonMatte: the photo must be a non-empty RGB image");
+  PersonMatte out;
+  out.model_path = PersonMatteModelPath(options);
+  const std::shared_ptr<const LoadedMatteModel> model = CachedModel(out.model_path);
+  const int s = model->size;
+  const int w = rgb_photo.width, h = rgb_photo.height;
+
+  // Letterbox into S × S.
+  const double k = static_cast<double>(s) / std::max(w, h);
+  const int fit_w = std::clamp(static_cast<int>(std::lround(k * w)), 1, s);
+  const int fit_h = std::clamp(static_cast<int>(std::lround(k * h)), 1, s);
+  const int off_x = (s - fit_w) / 2, off_y = (s - fit_h) / 2;
+  const cv::Mat photo(h, w, CV_32FC3, const_cast<float*>(rgb_photo.pixels.data()));
+  torch::Tensor input = torch::full({1, s, s, 3}, static_cast<float>(options.pad_value));
+  cv::Mat canvas(s, s, CV_32FC3, input.data_ptr<float>());
+  cv::Mat fitted = canvas(cv::Rect(off_x, off_y, fit_w, fit_h));
+  cv::resize(photo, fitted, fitted.size(), 0, 0,
+             fit_w < w || fit_h < h ? cv::INTER_AREA : cv::INTER_LINEAR);
+  CheckArgument(fitted.data == canvas.data + (off_y * s + off_x) * 3 * sizeof(float),
+                "ComputePersonMatte: resize did not write in place");
+
+  const std::vector<torch::Tensor> result = model->graph.Run(input);
+  const torch::Tensor prob = result.at(0);
+  if (prob.dim() != 4 || prob.size(0) != 1 || prob.size(1) != s || prob.size(2) != s ||
+      prob.size(3) != 1)
+    throw FormatError(out.model_path, -1,
+                      "not a person matte model: its output is not [1, " + std::to_string(s) +
+                          ", " + std::to_string(s) + ", 1]");
+
+  // Back to the photo's pixel grid (OpenCV's integer-centred coordinates: src = M·dst), from the
+  // fitted part of the output only (so the photo's edge pixels replicate the matte's edge instead
+  // of blending in the letterbox border).
+  out.input_size = s;
+  out.scale_x = static_cast<double>(fit_w) / w;
+  out.scale_y = static_cast<double>(fit_h) / h;
+  out.offset_x = off_x;
+  out.offset_y = off_y;
+  const cv::Mat matte = cv::Mat(s, s, CV_32F, const_cast<float*>(prob.data_ptr<float>()))(
+                            cv::Rect(off_x, off_y, fit_w, fit_h))
+                            .clone();
+  const cv::Mat m = (cv::Mat_<double>(2, 3) << out.scale_x, 0, 0.5 * out.scale_x - 0.5, 0,
+                     out.scale_y, 0.5 * out.scale_y - 0.5);
+  out.probability = Image(w, h, 1);
+  cv::Mat dst(h, w, CV_32F, out.probability.pixels.data());
+  cv::warpAffine(matte, dst, m, dst.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  CheckArgument(dst.data == reinterpret_cast<uchar*>(out.probability.pixels.data()),
+                "ComputePersonMatte: warp did not write in place");
+  for (float& p : out.probability.pixels) p = std::clamp(p, 0.0f, 1.0f);
+  return out;
+}
+
+}  // namespace hairgan

@@ -23,8 +23,9 @@ void AddConvertCommand(CLI::App& app) {
       "Convert a strand hair model between formats, chosen by the file extensions. Reads .data "
       "(USC-HairSalon) and .hair (cyHair, and the Hair-GANs/NeuralHDHair lab's \"hair\" and "
       "header-less variants); writes .data, .hair, .usda (USD BasisCurves), .ply (vertices + "
-      "edges) and .obj (l polylines). Points stay in model space (metres, y up, +z towards the "
-      "camera). The output is written atomically: nothing is left behind on failure.");
+      "edges) and .obj (vertices + `l` segment lines). Points stay in model space (metres, y "
+      "up, +z towards the camera). The output is written atomically: nothing is left behind on "
+      "failure.");
   cmd->add_option("input", args->in, "Strand file to read (.data or .hair)")->required();
   cmd->add_option("output", args->out, "File to write (.data, .hair, .usda, .ply or .obj)")
       ->required();
@@ -37,11 +38,10 @@ void AddConvertCommand(CLI::App& app) {
          "USD: hair diameter at the tip, metres, in (0, 0.01]; when it differs from the root "
          "width, widths are written per vertex")
       ->capture_default_str();
-  cmd->add_flag(
-      "--obj-segment-lines", args->write.obj.segment_lines,
-      "OBJ: one two-index `l a b` line per segment instead of one `l` polyline per strand "
-      "(for Blender 3.4 and MeshLab, whose OBJ importers read only the first edge of a "
-      "longer `l` line)");
+  cmd->add_flag("--obj-polylines", args->write.obj.polylines,
+                "OBJ: one `l` polyline per strand instead of one two-index `l a b` line per "
+                "segment (smaller; Blender 3.4's default OBJ importer reads only the first edge "
+                "of such a line)");
   cmd->add_flag("--ply-ascii", args->ply_ascii, "PLY: write ASCII instead of binary little endian");
   cmd->callback([args]() {
     StrandReadOptions read;

@@ -221,13 +221,14 @@ void WriteObj(const std::string& path, const HairModel& model, const ObjWriteOpt
   int64_t curves = 0;
   const int64_t points = DrawnPointCount(model, &curves);
   std::string t;
-  t.reserve(static_cast<size_t>(points) * 42 + static_cast<size_t>(curves) * 4 + 256);
+  t.reserve(static_cast<size_t>(points) * (options.polylines ? 42 : 58) + 256);
   t += "# hairgan strand hair model: ";
   AppendInt(&t, curves);
   t += " strands, ";
   AppendInt(&t, points);
-  t += " points\n# model space: metres, y up, +z towards the camera; one 'l' polyline per strand, "
-       "root first\no hair\n";
+  t += " points\n# model space: metres, y up, +z towards the camera; ";
+  t += options.polylines ? "one 'l' polyline per strand" : "one 'l a b' line per segment";
+  t += ", root first\no hair\n";
   for (const Strand& s : model.strands) {
     if (s.size() < 2) continue;
     for (const Eigen::Vector3f& p : s) {
@@ -238,7 +239,7 @@ void WriteObj(const std::string& path, const HairModel& model, const ObjWriteOpt
   int64_t index = 1;
   for (const Strand& s : model.strands) {
     if (s.size() < 2) continue;
-    if (options.segment_lines) {
+    if (!options.polylines) {
       for (size_t i = 0; i + 1 < s.size(); ++i, ++index) {
         t += "l ";
         AppendInt(&t, index);

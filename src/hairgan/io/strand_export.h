@@ -18,8 +18,11 @@
 //   displays as curves; usdview and Omniverse read it too.
 // .ply: `element vertex` (float x, y, z) and `element edge` (int vertex1, vertex2), one edge per
 //   segment, binary little endian (default) or ASCII. Blender's PLY importer loads the edges.
-// .obj: `v x y z` lines for every point, then one `l i1 … im` polyline per strand (1-based
-// indices).
+// .obj: `v x y z` lines for every point (1-based indices), then the segments: by default one
+//   two-index `l a b` line per segment, strand by strand, root first (the form every OBJ importer
+//   reads: Blender 3.4's default importer keeps only the first edge of a longer `l` line), or one
+//   `l i1 … im` polyline per strand (ObjWriteOptions::polylines; smaller, for importers that read
+//   polylines, e.g. Blender's legacy Python importer).
 #pragma once
 
 #include <string>
@@ -47,7 +50,7 @@ struct PlyWriteOptions {
 };
 
 struct ObjWriteOptions {
-  bool segment_lines = false;  // one `l a b` line per segment instead of one polyline per strand
+  bool polylines = false;  // one `l` polyline per strand instead of one `l a b` line per segment
 };
 
 void WriteUsda(const std::string& path, const HairModel& model,

@@ -516,66 +516,69 @@ TEST(Ply, BinaryAndAsciiParsedBack) {
   }
 }
 
-TEST(Obj, ParsedBackVerticesAndPolylines) {
+// The `v` points and the index lists of the `l` lines of an OBJ file.
+struct ObjLines {
+  std::vector<Eigen::Vector3f> v;
+  std::vector<std::vector<int>> l;
+};
+ObjLines ParseObjLines(const std::string& path) {
+  ObjLines obj;
+  std::istringstream in(ReadText(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string tag;
+    fields >> tag;
+    if (tag == "v") {
+      Eigen::Vector3f p;
+      fields >> p.x() >> p.y() >> p.z();
+      obj.v.push_back(p);
+    } else if (tag == "l") {
+      obj.l.emplace_back();
+      int i;
+      while (fields >> i) obj.l.back().push_back(i);
+    }
+  }
+  return obj;
+}
+
+TEST(Obj, ParsedBackVerticesAndSegmentLines) {
   TempDir tmp;
   const HairModel model = MakeTestModel(23, 90, 20);
   const std::vector<const Strand*> drawn = Drawn(model);
   const std::string path = tmp.Path("h.obj");
+  // Default: every point once, then one two-index line per segment, strand by strand.
   WriteHairModel(path, model);
-  std::istringstream in(ReadText(path));
-  std::string line;
-  std::vector<Eigen::Vector3f> v;
-  std::vector<std::vector<int>> lines;
-  while (std::getline(in, line)) {
-    std::istringstream l(line);
-    std::string tag;
-    l >> tag;
-    if (tag == "v") {
-      Eigen::Vector3f p;
-      l >> p.x() >> p.y() >> p.z();
-      v.push_back(p);
-    } else if (tag == "l") {
-      lines.emplace_back();
-      int i;
-      while (l >> i) lines.back().push_back(i);
+  const ObjLines segments = ParseObjLines(path);
+  size_t e = 0, points = 0;
+  int base = 1;
+  for (const Strand* s : drawn) {
+    for (size_t i = 0; i < s->size(); ++i) {
+      ASSERT_LT(points, segments.v.size());
+      EXPECT_EQ(segments.v[points++], (*s)[i]);
     }
+    for (size_t i = 0; i + 1 < s->size(); ++i, ++e) {
+      ASSERT_LT(e, segments.l.size());
+      EXPECT_EQ(segments.l[e], (std::vector<int>{base + int(i), base + int(i) + 1}));
+    }
+    base += static_cast<int>(s->size());
   }
-  ASSERT_EQ(lines.size(), drawn.size());
+  EXPECT_EQ(points, segments.v.size());
+  EXPECT_EQ(e, segments.l.size());
+  EXPECT_EQ(segments.v.size() - segments.l.size(), drawn.size());  // a chain per strand
+  // Polylines: the same points, one line per strand.
+  StrandWriteOptions polylines;
+  polylines.obj.polylines = true;
+  WriteHairModel(path, model, polylines);
+  const ObjLines obj = ParseObjLines(path);
+  EXPECT_EQ(obj.v, segments.v);
+  ASSERT_EQ(obj.l.size(), drawn.size());
   int next = 1;
   for (size_t s = 0; s < drawn.size(); ++s) {
-    ASSERT_EQ(lines[s].size(), drawn[s]->size());
-    for (size_t i = 0; i < lines[s].size(); ++i) ASSERT_EQ(lines[s][i], next++);
+    ASSERT_EQ(obj.l[s].size(), drawn[s]->size());
+    for (size_t i = 0; i < obj.l[s].size(); ++i) ASSERT_EQ(obj.l[s][i], next++);
   }
-  ASSERT_EQ(v.size(), static_cast<size_t>(next - 1));
-  EXPECT_EQ(v.front(), drawn.front()->front());
-  EXPECT_EQ(v.back(), drawn.back()->back());
-  // Segment lines: the same edges, two indices per line.
-  StrandWriteOptions segments;
-  segments.obj.segment_lines = true;
-  WriteHairModel(path, model, segments);
-  std::istringstream in2(ReadText(path));
-  std::vector<std::pair<int, int>> edges;
-  size_t vertices = 0;
-  while (std::getline(in2, line)) {
-    std::istringstream l(line);
-    std::string tag;
-    l >> tag;
-    vertices += tag == "v";
-    if (tag != "l") continue;
-    int a, b, extra;
-    l >> a >> b;
-    EXPECT_FALSE(l >> extra) << line;
-    edges.emplace_back(a, b);
-  }
-  EXPECT_EQ(vertices, v.size());
-  size_t e = 0;
-  for (const std::vector<int>& polyline : lines) {
-    for (size_t i = 0; i + 1 < polyline.size(); ++i, ++e) {
-      ASSERT_LT(e, edges.size());
-      EXPECT_EQ(edges[e], std::make_pair(polyline[i], polyline[i + 1]));
-    }
-  }
-  EXPECT_EQ(e, edges.size());
+  EXPECT_EQ(obj.v.size(), static_cast<size_t>(next - 1));
 }
 
 // ---------------------------------------------------------------------------------------------

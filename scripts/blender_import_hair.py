@@ -321,6 +321,8 @@ def import_hair(hair_path, bust_path=None, width=None, tip_width=None, empty_sce
     start = time.perf_counter()
     strands = read_strands(hair_path)
     read_s = time.perf_counter() - start
+    if bust_path and not os.path.isfile(bust_path):  # before the scene is changed
+        raise HairFileError(f"{bust_path}: no such bust file")
     if empty_scene:
         for obj in list(bpy.context.scene.objects):
             bpy.data.objects.remove(obj)

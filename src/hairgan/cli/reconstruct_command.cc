@@ -51,6 +51,13 @@ void RunReconstruct(ReconstructArgs& args) {
       r.hair.strands.size(), static_cast<long long>(r.hair.PointCount()),
       metrics.image.silhouette_iou, metrics.image.undirected_angle_deg,
       metrics.image.directed_angle_deg, 100 * metrics.points_inside_bust);
+  std::printf(
+      "defects: largest bare-scalp hole inside the hair %lld px front, %lld px back (at %d px); "
+      "%lld of %lld upper-head strands rise > 2 cm above their root\n",
+      static_cast<long long>(metrics.scalp_holes_front.largest),
+      static_cast<long long>(metrics.scalp_holes_back.largest), r.photo.x.width,
+      static_cast<long long>(metrics.standing.standing),
+      static_cast<long long>(metrics.standing.upper_head_strands));
   double total = 0;
   std::printf("time per stage:");
   for (const StageTime& t : r.timings) {

@@ -8,11 +8,15 @@
 
 namespace hairgan::cli {
 
-// --strands, --no-image-warp, --unsigned-roots, --no-deform. `options` must outlive the parse (it
-// lives in the command's shared arguments).
+// --strands, --no-crown-cover, --no-image-warp, --unsigned-roots, --no-deform. `options` must
+// outlive the parse (it lives in the command's shared arguments).
 inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_option("--strands", options->growth.strand_count, "Scalp roots to grow")
       ->capture_default_str();
+  cmd->add_flag(
+      "--no-crown-cover", [options](int64_t) { options->crown.enabled = false; },
+      "Do not give hair to the scalp that hair surrounds but the volume leaves bare (a parting "
+      "or whorl the network predicts weakly)");
   cmd->add_flag(
       "--no-image-warp", [options](int64_t) { options->image_warp.enabled = false; },
       "Do not blend the image orientation into the front of the volume's field");

@@ -11,5 +11,9 @@ target_compile_definitions(hairgan_pipeline PRIVATE
   HAIRGAN_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}")
 
 hairgan_add_test(hairgan_pipeline_test
-  SOURCES reconstruct_test.cc
+  SOURCES defects_test.cc reconstruct_test.cc
   LIBS hairgan_pipeline hairgan_train hairgan_dataset hairgan_hairgen)
+if(TARGET hairgan_pipeline_test)
+  target_compile_definitions(hairgan_pipeline_test PRIVATE
+    HAIRGAN_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+endif()

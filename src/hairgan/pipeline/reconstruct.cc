@@ -258,6 +258,20 @@ ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
     }
   }
   m.points_inside_bust = points ? double(inside) / points : 0.0;
+  // Bare scalp inside the hair, seen from the front and the back with the bust drawn.
+  RenderOptions views;
+  views.size = s;
+  const std::vector<RenderResult> seen =
+      RenderViews(views, r.hair, &turned, {View::kFront, View::kBack});
+  const ImageCamera camera(s);
+  double brow_top = s;
+  const std::vector<Eigen::Vector3d> landmarks = turned.Landmarks();
+  for (int i = 17; i <= 26; ++i)
+    brow_top = std::min(brow_top, camera.PointToPixel(landmarks[i]).y());
+  m.scalp_holes_front =
+      FindScalpHoles(seen[0].mask, seen[0].bust_mask, static_cast<int>(std::floor(brow_top)));
+  m.scalp_holes_back = FindScalpHoles(seen[1].mask, seen[1].bust_mask);
+  m.standing = CountStandingStrands(r.hair, turned.HeadCenter().y());
   return m;
 }
 
@@ -340,7 +354,11 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
                          {"silhouette_recall", metrics.image.recall},
                          {"orientation_error_undirected_deg", metrics.image.undirected_angle_deg},
                          {"orientation_error_directed_deg", metrics.image.directed_angle_deg},
-                         {"points_inside_bust", metrics.points_inside_bust}};
+                         {"points_inside_bust", metrics.points_inside_bust},
+                         {"scalp_hole_front_px", metrics.scalp_holes_front.largest},
+                         {"scalp_hole_back_px", metrics.scalp_holes_back.largest},
+                         {"standing_strands", metrics.standing.standing},
+                         {"upper_head_strands", metrics.standing.upper_head_strands}};
     nlohmann::json stages = nlohmann::json::array();
     for (const StageTime& t : r.timings)
       stages.push_back({{"stage", t.stage}, {"seconds", t.seconds}});

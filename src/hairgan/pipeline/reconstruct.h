@@ -20,6 +20,7 @@
 #include "hairgan/core/types.h"
 #include "hairgan/dataset/pose.h"
 #include "hairgan/dataset/samples.h"
+#include "hairgan/eval/hair_defects.h"
 #include "hairgan/eval/image_metrics.h"
 #include "hairgan/net/inference.h"
 #include "hairgan/net/model_file.h"
@@ -103,10 +104,15 @@ void SynthesizeReconstruction(const ReconstructOptions& options, const std::stri
 // The reconstruction rendered with the camera of DESIGN.md §2 (front view; the turned bust is not
 // drawn but hides the hair behind it, as the head does in the photo), compared with
 // the photo's mask and directions (eval/image_metrics.h); plus the share of strand points inside
-// the turned bust (must be 0).
+// the turned bust (must be 0); plus the defects of eval/hair_defects.h: the largest bare-scalp
+// hole inside the hair in the front view above the brows and in the back view (rendered at S with
+// the turned bust drawn) and the strands standing up from the upper head (roots above the head
+// centre, rise > 2 cm).
 struct ReconstructionMetrics {
   ImageMetrics image;
   double points_inside_bust = 0;  // share of strand points deeper than 0.1 mm inside
+  ScalpHoles scalp_holes_front, scalp_holes_back;  // pixels at S
+  StandingStrands standing;
 };
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction);
 

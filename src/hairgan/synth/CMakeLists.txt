@@ -1,5 +1,6 @@
 # synth: rough shape, orientation field, strand growth, synthesis (DESIGN.md §1, paper §6.2).
 add_library(hairgan_synth
+  crown_cover.cc
   rough_shape.cc
   orientation_field.cc
   growth.cc
@@ -11,7 +12,7 @@ target_link_libraries(hairgan_synth PUBLIC hairgan_core hairgan_bust)
 
 # The round trip on procedural hairstyles uses the hairgen and dataset layers (tests only).
 hairgan_add_test(hairgan_synth_test
-  SOURCES rough_shape_test.cc growth_test.cc synthesize_test.cc deform_test.cc roundtrip_test.cc
+  SOURCES crown_cover_test.cc rough_shape_test.cc growth_test.cc synthesize_test.cc deform_test.cc roundtrip_test.cc
   LIBS hairgan_synth hairgan_hairgen hairgan_dataset)
 
 if(HAIRGAN_BUILD_BENCH)

@@ -121,6 +121,8 @@ void GrowthOptions::Check() const {
                 field("max_bend_degrees", max_bend_degrees) + " must be in (0, 180]");
   CheckArgument(root_blend_length >= 0,
                 field("root_blend_length", root_blend_length) + " must be >= 0 m");
+  CheckArgument(root_emergence_degrees > 0 && root_emergence_degrees <= 90,
+                field("root_emergence_degrees", root_emergence_degrees) + " must be in (0, 90]");
   CheckArgument(root_entry_length >= 0,
                 field("root_entry_length", root_entry_length) + " must be >= 0 m");
   CheckArgument(bust_margin >= 0, field("bust_margin", bust_margin) + " must be >= 0 m");
@@ -162,7 +164,16 @@ Strand TraceStrand(const GrowthOptions& options, const GrowthField& field, const
     if (at_root && options.root_sign_from_field && f.dot(*root_normal) < -0.9) f = -f;
     if (at_root) {
       const double t = s / options.root_blend_length, b = t * t * (3 - 2 * t);  // smoothstep
-      const Eigen::Vector3d mixed = (1 - b) * *root_normal + b * f;
+      // The strand leaves the scalp at root_emergence_degrees to it, leaning the field's way
+      // (along the normal where the field has no tangential part).
+      const Eigen::Vector3d& n = *root_normal;
+      const Eigen::Vector3d tangent = f - f.dot(n) * n;
+      Eigen::Vector3d emerge = n;
+      if (tangent.norm() > 0.2 && options.root_emergence_degrees < 90) {
+        const double a = options.root_emergence_degrees * kPi / 180;
+        emerge = (std::cos(a) * tangent.normalized() + std::sin(a) * n).normalized();
+      }
+      const Eigen::Vector3d mixed = (1 - b) * emerge + b * f;
       if (mixed.norm() > 1e-9) f = mixed.normalized();
     }
     return f;

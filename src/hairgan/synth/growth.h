@@ -5,7 +5,8 @@
 //      rough shape covers the scalp (the shape is inside within 2 voxels along the scalp normal).
 //   2. Tracing: fixed-step RK2 / RK4 along the field, the field sign-aligned with the strand's
 //      current direction (so noisy signs never make a strand turn back). Over the first
-//      `root_blend_length` the direction blends smoothly from the scalp normal to the field, whose
+//      `root_blend_length` the direction blends smoothly from the emergence direction (the field's
+//      tangential part tilted `root_emergence_degrees` off the scalp) to the field, whose
 //      sign there is the volume's own (root_sign_from_field: the way the hair grows). A
 //      point that comes closer than `bust_margin` to the bust is pushed out to that margin. A
 //      strand stops when it leaves the rough shape (after having entered it), reaches `max_length`,
@@ -40,7 +41,12 @@ struct GrowthOptions {
   double max_length = 1.0;       // m, strands stop at this length, (0, 3]
   double min_length = 0.01;      // m, shorter strands are dropped, [0, max_length)
   double max_bend_degrees = 45;  // largest turn between consecutive segments, (0, 180]
-  double root_blend_length = 0.015;  // m, normal → field blend distance at the root, ≥ 0
+  double root_blend_length = 0.015;  // m, emergence → field blend distance at the root, ≥ 0
+  // Angle between a strand and the scalp where it emerges, degrees, (0, 90]: the root direction
+  // is the field's tangential part tilted this much off the scalp (the normal where the field is
+  // nearly normal to it). Hair leaves the skin at a low angle and lies on the head; 90 (along the
+  // normal) stands every strand of the upper head up through the whole hair layer.
+  double root_emergence_degrees = 30;
   // Over the root blend, take the field's own sign (the volume's growth direction; flipped only
   // where it points nearly straight into the scalp, f·n < −0.9) instead of the sign agreeing with
   // the strand's direction. Without it a root whose field is tangent to the scalp (combed back,

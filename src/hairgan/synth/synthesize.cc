@@ -71,6 +71,7 @@ void ImageWarpOptions::Check() const {
 }
 
 void SynthesisOptions::Check() const {
+  crown.Check();
   rough_shape.Check();
   field.Check();
   image_warp.Check();
@@ -114,10 +115,12 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
                   "maps: need [>= 3, S, S] with S >= the volume width");
   }
   auto t0 = std::chrono::steady_clock::now();
-  RoughShape shape = BuildRoughShape(options.rough_shape, volume);
+  CrownCoverStats crown_stats;
+  const Volume covered = CoverCrown(options.crown, volume, bust, &crown_stats);
+  RoughShape shape = BuildRoughShape(options.rough_shape, covered);
   const double t_shape = Seconds(t0);
   t0 = std::chrono::steady_clock::now();
-  GrowthField field = BuildGrowthField(options.field, volume, shape);
+  GrowthField field = BuildGrowthField(options.field, covered, shape);
   if (maps && options.image_warp.enabled)
     WarpFieldWithImageMap(options.image_warp, *maps, shape, &field);
   const double t_field = Seconds(t0);
@@ -127,7 +130,7 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   DeformStats deform_stats;
   if (maps && options.deform.enabled)
     deform_stats = DeformStrandsToImage(options.deform, *maps, shape, &bust, &hair);
-  SynthesisResult result{std::move(hair), shape, stats, deform_stats};
+  SynthesisResult result{std::move(hair), shape, stats, crown_stats, deform_stats};
   result.seconds_shape = t_shape;
   result.seconds_field = t_field;
   result.seconds_growth = Seconds(t0);

@@ -12,6 +12,7 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/types.h"
+#include "hairgan/synth/crown_cover.h"
 #include "hairgan/synth/deform.h"
 #include "hairgan/synth/growth.h"
 #include "hairgan/synth/orientation_field.h"
@@ -33,6 +34,7 @@ struct ImageWarpOptions {
 };
 
 struct SynthesisOptions {
+  CrownCoverOptions crown;  // the scalp surrounded by hair gets hair (crown_cover.h)
   RoughShapeOptions rough_shape;
   FieldOptions field;
   ImageWarpOptions image_warp;
@@ -45,6 +47,7 @@ struct SynthesisResult {
   HairModel hair;
   RoughShape shape;
   GrowthStats stats;
+  CrownCoverStats crown_stats;
   DeformStats deform_stats;                                         // zero without maps
   double seconds_shape = 0, seconds_field = 0, seconds_growth = 0;  // wall-clock timings
 };

@@ -1,0 +1,42 @@
+// The defects of real portraits, measured on the example photo with the shipped model: no bald
+// patch inside the hair (eval/hair_defects.h FindScalpHoles) and few strands standing up.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "hairgan/core/threads.h"
+#include "hairgan/pipeline/reconstruct.h"
+
+namespace hairgan {
+namespace {
+
+const std::string kAstronaut = std::string(HAIRGAN_EXAMPLES_DIR) + "/astronaut.png";
+
+ReconstructionMetrics MeasureAstronaut(bool crown_cover, double emergence_degrees) {
+  ReconstructOptions options;
+  options.synthesis.crown.enabled = crown_cover;
+  options.synthesis.growth.root_emergence_degrees = emergence_degrees;
+  const Reconstruction r = Reconstruct(options, kAstronaut, Bust::Procedural());
+  const ReconstructionMetrics m = MeasureReconstruction(r);
+  std::printf(
+      "astronaut, crown cover %s, emergence %.0f°: largest bare-scalp hole %lld px front, %lld px "
+      "back; %lld of %lld upper-head strands rise > 2 cm; silhouette IoU %.3f\n",
+      crown_cover ? "on" : "off", emergence_degrees, (long long)m.scalp_holes_front.largest,
+      (long long)m.scalp_holes_back.largest, (long long)m.standing.standing,
+      (long long)m.standing.upper_head_strands, m.image.silhouette_iou);
+  return m;
+}
+
+TEST(Defects, ExamplePhotoHasNoBaldCrownAndFewStandingStrands) {
+  SetThreadCount(0);
+  const ReconstructionMetrics m = MeasureAstronaut(true, GrowthOptions{}.root_emergence_degrees);
+  // Measured at 512 px: front 103 px (the parting line), back 5 px; 175 of 9,310 strands (1.9 %).
+  EXPECT_LE(m.scalp_holes_back.largest, 40);
+  EXPECT_LE(m.scalp_holes_front.largest, 200);
+  EXPECT_LT(m.standing.standing, m.standing.upper_head_strands * 3 / 100);
+  EXPECT_GT(m.image.silhouette_iou, 0.83);
+}
+
+}  // namespace
+}  // namespace hairgan

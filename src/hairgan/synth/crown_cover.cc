@@ -1,0 +1,127 @@
+#include "hairgan/synth/crown_cover.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/core/model_space.h"
+#include "hairgan/core/threads.h"
+
+namespace hairgan {
+
+void CrownCoverOptions::Check() const {
+  CheckArgument(probe_count == 0 || (probe_count >= 100 && probe_count <= 1000000),
+                "crown cover: probe_count must be 0 or in [100, 1e6]");
+  CheckArgument(radius > 0 && radius <= 0.3, "crown cover: radius must be in (0, 0.3] m");
+  CheckArgument(max_gap_degrees > 0 && max_gap_degrees < 180,
+                "crown cover: max_gap_degrees must be in (0, 180)");
+  CheckArgument(layer_voxels >= 0.5 && layer_voxels <= 4,
+                "crown cover: layer_voxels must be in [0.5, 4]");
+  CheckArgument(min_weak_norm >= 0 && min_weak_norm <= 0.5,
+                "crown cover: min_weak_norm must be in [0, 0.5]");
+}
+
+Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
+                  CrownCoverStats* stats) {
+  options.Check();
+  CrownCoverStats local;
+  CrownCoverStats& st = stats ? *stats : local;
+  st = CrownCoverStats{};
+  Volume out = volume;
+  if (!options.enabled) return out;
+  const VoxelGrid grid(volume.depth, volume.height, volume.width);
+  const double voxel = grid.step();
+  const int probe_count =
+      options.probe_count > 0
+          ? options.probe_count
+          : std::max(4000,
+                     static_cast<int>(std::min(1e6, bust.ScalpArea() / std::pow(voxel / 2, 2))));
+  const std::vector<ScalpPoint> probes = bust.SampleScalp(probe_count, options.seed);
+  st.probes = static_cast<int64_t>(probes.size());
+
+  auto occupied_at = [&](const Eigen::Vector3d& p) {
+    int d, h, w;
+    return grid.PointToIndex(p, &d, &h, &w) && volume.Occupied(d, h, w);
+  };
+  std::vector<uint8_t> covered(probes.size(), 0);
+  ParallelFor(0, static_cast<int64_t>(probes.size()), [&](int64_t i) {
+    for (double t : {0.5, 1.0, 1.5, 2.0, 2.5})
+      if (occupied_at(probes[i].position + t * voxel * probes[i].normal)) {
+        covered[i] = 1;
+        return;
+      }
+  });
+  std::vector<int> covered_index;
+  for (size_t i = 0; i < probes.size(); ++i)
+    if (covered[i]) covered_index.push_back(static_cast<int>(i));
+  st.covered = static_cast<int64_t>(covered_index.size());
+  if (covered_index.empty()) return out;
+
+  // 2. Enclosed probes: the largest angular gap of the covered neighbours in the tangent plane.
+  const double radius2 = options.radius * options.radius;
+  const double max_gap = options.max_gap_degrees * M_PI / 180;
+  std::vector<uint8_t> enclosed(probes.size(), 0);
+  ParallelFor(0, static_cast<int64_t>(probes.size()), [&](int64_t i) {
+    if (covered[i]) return;
+    const Eigen::Vector3d& p = probes[i].position;
+    const Eigen::Vector3d n = probes[i].normal;
+    const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+    std::vector<double> angles;
+    for (int j : covered_index) {
+      const Eigen::Vector3d q = probes[j].position - p;
+      if (q.squaredNorm() > radius2) continue;
+      angles.push_back(std::atan2(q.dot(e2), q.dot(e1)));
+    }
+    if (angles.size() < 3) return;
+    std::sort(angles.begin(), angles.end());
+    double gap = angles.front() + 2 * M_PI - angles.back();
+    for (size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+    enclosed[i] = gap < max_gap;
+  });
+
+  // 3. A layer of unit vectors over the enclosed probes.
+  const Eigen::Vector3d down(0, -1, 0);
+  for (size_t i = 0; i < probes.size(); ++i) {
+    if (!enclosed[i]) continue;
+    ++st.enclosed;
+    const ScalpPoint& r = probes[i];
+    for (double t = 0.5; t <= options.layer_voxels + 1e-9; t += 0.5) {
+      int d, h, w;
+      if (!grid.PointToIndex(r.position + t * voxel * r.normal, &d, &h, &w)) continue;
+      if (out.Occupied(d, h, w) || bust.SignedDistance(grid.VoxelCenter(d, h, w)) < 0) continue;
+      Eigen::Vector3f v = volume.Vector(d, h, w);
+      if (v.norm() < options.min_weak_norm) {
+        // Sign-aligned mean of the occupied neighbours.
+        Eigen::Vector3f sum = Eigen::Vector3f::Zero(), ref = Eigen::Vector3f::Zero();
+        for (int dd = -1; dd <= 1; ++dd)
+          for (int hh = -1; hh <= 1; ++hh)
+            for (int ww = -1; ww <= 1; ++ww) {
+              const int a = d + dd, b = h + hh, c = w + ww;
+              if (a < 0 || b < 0 || c < 0 || a >= volume.depth || b >= volume.height ||
+                  c >= volume.width || !volume.Occupied(a, b, c))
+                continue;
+              const Eigen::Vector3f u = volume.Vector(a, b, c).normalized();
+              if (ref.squaredNorm() == 0) ref = u;
+              sum += u.dot(ref) < 0 ? -u : u;
+            }
+        v = sum;
+      }
+      if (v.norm() < 1e-6) {
+        // The scalp tangent pointing down the head (backwards at the very top).
+        Eigen::Vector3d tangent = down - down.dot(r.normal) * r.normal;
+        if (tangent.norm() < 0.2) {
+          const Eigen::Vector3d back(0, 0, -1);
+          tangent = back - back.dot(r.normal) * r.normal;
+        }
+        v = tangent.normalized().cast<float>();
+      }
+      v.normalize();
+      for (int c = 0; c < 3; ++c) out.at(c, d, h, w) = v[c];
+      ++st.voxels_added;
+    }
+  }
+  return out;
+}
+
+}  // namespace hairgan

@@ -1,0 +1,55 @@
+// Crown cover: the hair volume reaches the scalp wherever the scalp is surrounded by hair.
+//
+// A predicted volume Y often has weak vectors (‖v‖ < 0.5, so unoccupied) over the top of the head:
+// at a parting or a whorl the strands of the training hairstyles run in opposite directions and
+// partly cancel when voxelised, and the photo sees the top edge-on. The rough shape then leaves
+// the crown's scalp uncovered, no root grows there (growth.h step 1) and the renders show a bald
+// patch several centimetres across inside the hair. Real hair covers the crown, so before the
+// rough shape is built:
+//   1. `probe_count` points are spread over the scalp (Bust::SampleScalp); a probe is covered when
+//      an occupied voxel lies on its normal 0.5–2.5 voxels out (the voxeliser leaves the voxels
+//      inside the bust empty, so hair begins about a voxel above the scalp);
+//   2. an uncovered probe is enclosed when the covered probes within `radius` surround it: seen in
+//      its tangent plane, no angular gap between them exceeds `max_gap_degrees`. A probe at the
+//      hairline or at the edge of a short cut has covered scalp on one side only (a gap of ≈ 180°)
+//      and stays bare;
+//   3. for every enclosed probe the empty voxels on its normal 0.5–`layer_voxels` voxels out get a
+//      unit vector: the volume's own weak vector there when it has one (‖v‖ ≥ `min_weak_norm`; at
+//      a parting it points to the stronger side), else the sign-aligned mean of the occupied
+//      neighbours (3 × 3 × 3), else the scalp tangent pointing down the head.
+// Frame: model space, metres, y up; the volume is on the voxel grid of its size
+// (core/model_space.h) and in the frame of `bust` (the turned bust of a reconstruction).
+#pragma once
+
+#include <cstdint>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/core/types.h"
+
+namespace hairgan {
+
+struct CrownCoverOptions {
+  bool enabled = true;
+  // Scalp probes, [100, 10⁶]; 0 = one per (half a voxel)² of scalp, at least 4000.
+  int probe_count = 0;
+  double radius = 0.08;          // m, neighbourhood of covered probes, (0, 0.3]
+  double max_gap_degrees = 120;  // largest angular gap of an enclosed probe, (0, 180)
+  double layer_voxels = 1.5;     // thickness of the added layer, voxels, [0.5, 4]
+  double min_weak_norm = 0.1;    // a weaker vector is no direction, [0, 0.5]
+  uint64_t seed = 7;             // probe positions
+  void Check() const;            // throws InvalidArgument naming the field
+};
+
+struct CrownCoverStats {
+  int64_t probes = 0;        // scalp probes
+  int64_t covered = 0;       // of which the volume covered
+  int64_t enclosed = 0;      // uncovered probes enclosed by covered ones (now covered)
+  int64_t voxels_added = 0;  // empty voxels given a unit vector
+};
+
+// The volume with the crown covered (steps 1–3). `volume` must be [3, D, H, W] on a voxel grid
+// of the model box (CheckOrientationVolume). `stats` may be null.
+Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
+                  CrownCoverStats* stats = nullptr);
+
+}  // namespace hairgan

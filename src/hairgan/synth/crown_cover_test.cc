@@ -1,0 +1,105 @@
+#include "hairgan/synth/crown_cover.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/dataset/voxelize.h"
+#include "hairgan/hairgen/generate_hairstyle.h"
+#include "hairgan/hairgen/hairstyle_params.h"
+#include "hairgan/synth/synthesize.h"
+
+namespace hairgan {
+namespace {
+
+// Roots within `radius` of the head top (the highest scalp point of the procedural bust).
+int RootsNearTop(const HairModel& hair, const Eigen::Vector3d& top, double radius) {
+  int n = 0;
+  for (const Strand& s : hair.strands)
+    n += s.size() >= 2 && (s.front().cast<double>() - top).norm() < radius;
+  return n;
+}
+
+// A bob voxelised at the cpu preset, with the vectors over the crown weakened to 0.3 (unoccupied),
+// as the network predicts them at a parting: every voxel within 5 cm of the head top.
+struct WeakCrown {
+  Bust bust = Bust::Procedural();
+  Eigen::Vector3d top;
+  Volume full, weak;
+  WeakCrown() {
+    Rng rng(11);
+    HairstyleParams params = RandomHairstyleParams(Family::kBob, rng);
+    params.strand_count = 3000;
+    params.points_per_strand = 60;
+    const HairModel hair = GenerateHairstyle(params, bust);
+    const VoxelGrid grid(GetPreset("cpu"));
+    full = VoxelizeStrands({}, hair, grid, &bust);
+    top = Eigen::Vector3d(0, BustOptions{}.head_top_y, -0.01);
+    weak = full;
+    for (int d = 0; d < grid.depth(); ++d)
+      for (int h = 0; h < grid.height(); ++h)
+        for (int w = 0; w < grid.width(); ++w)
+          if ((grid.VoxelCenter(d, h, w) - top).norm() < 0.05)
+            for (int c = 0; c < 3; ++c) weak.at(c, d, h, w) *= 0.3f;
+  }
+};
+
+TEST(CrownCover, WeakCrownGetsItsRootsBack) {
+  const WeakCrown x;
+  SynthesisOptions options;
+  options.growth.strand_count = 3000;
+  options.growth.points_per_strand = 30;
+  const SynthesisResult reference = SynthesizeHair(options, x.full, x.bust);
+  const SynthesisResult covered = SynthesizeHair(options, x.weak, x.bust);
+  options.crown.enabled = false;
+  const SynthesisResult bare = SynthesizeHair(options, x.weak, x.bust);
+  const int n_reference = RootsNearTop(reference.hair, x.top, 0.03);
+  const int n_bare = RootsNearTop(bare.hair, x.top, 0.03);
+  const int n_covered = RootsNearTop(covered.hair, x.top, 0.03);
+  std::printf(
+      "roots within 3 cm of the head top: full volume %d, weak crown %d, covered %d "
+      "(%lld probes enclosed, %lld voxels added)\n",
+      n_reference, n_bare, n_covered, (long long)covered.crown_stats.enclosed,
+      (long long)covered.crown_stats.voxels_added);
+  EXPECT_GT(n_reference, 50);
+  EXPECT_LT(n_bare, n_reference / 10);    // the bald patch of the issue
+  EXPECT_GT(n_covered, n_reference / 2);  // covered again
+  EXPECT_GT(covered.crown_stats.voxels_added, 0);
+  for (const Strand& s : covered.hair.strands) {
+    ASSERT_TRUE(x.bust.OnScalp(s.front().cast<double>(), 1e-3));
+    for (const auto& p : s) ASSERT_GT(x.bust.SignedDistance(p.cast<double>()), -1e-4);
+  }
+}
+
+TEST(CrownCover, BareScalpAtAnOpenEdgeIsLeftAlone) {
+  // Hair on the subject's right half only (x < 0): the bare left half is bare scalp with hair on
+  // one side only, a hairline and not a hole, so it stays bare.
+  const WeakCrown x;
+  Volume half = x.full;
+  const VoxelGrid grid(GetPreset("cpu"));
+  for (int d = 0; d < grid.depth(); ++d)
+    for (int h = 0; h < grid.height(); ++h)
+      for (int w = 0; w < grid.width(); ++w)
+        if (grid.VoxelCenter(d, h, w).x() > 0)
+          for (int c = 0; c < 3; ++c) half.at(c, d, h, w) = 0;
+  CrownCoverStats stats;
+  CoverCrown({}, half, x.bust, &stats);
+  std::printf("half bob: %lld probes, %lld covered, %lld enclosed, %lld voxels added\n",
+              (long long)stats.probes, (long long)stats.covered, (long long)stats.enclosed,
+              (long long)stats.voxels_added);
+  EXPECT_GT(stats.probes - stats.covered, stats.probes / 3);       // half the scalp is bare ...
+  EXPECT_LT(stats.enclosed, (stats.probes - stats.covered) / 20);  // ... and not a hole
+  // The full bob covers its whole scalp: nothing to do.
+  CoverCrown({}, x.full, x.bust, &stats);
+  EXPECT_GT(stats.covered, stats.probes * 99 / 100);
+  CrownCoverOptions off;
+  off.enabled = false;
+  EXPECT_EQ(CoverCrown(off, x.weak, x.bust).data, x.weak.data);
+  CrownCoverOptions bad;
+  bad.max_gap_degrees = 180;
+  EXPECT_THROW(CoverCrown(bad, x.weak, x.bust), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace hairgan

@@ -12,7 +12,11 @@ target_compile_options(hairgan_net PRIVATE ${TORCH_CXX_FLAGS})
 
 hairgan_add_test(hairgan_net_test
   SOURCES networks_test.cc conv3d_direct_test.cc model_file_test.cc tfjs_graph_test.cc
-  LIBS hairgan_net)
+  LIBS hairgan_net hairgan_io)
+if(TARGET hairgan_net_test)
+  # tfjs_graph_test runs the selfie model that scripts/setup.sh puts into models/ on examples/.
+  target_compile_definitions(hairgan_net_test PRIVATE HAIRGAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 
 if(HAIRGAN_BUILD_BENCH)
   add_executable(hairgan_net_bench ${CMAKE_SOURCE_DIR}/bench/net_bench.cc)

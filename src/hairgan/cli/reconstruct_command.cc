@@ -67,6 +67,9 @@ void RunReconstruct(ReconstructArgs& args) {
   std::printf(" total %.2f s\n", total);
   std::printf("wrote %zu files in %s:\n", files.size(), args.output.c_str());
   for (const std::string& f : files) std::printf("  %s\n", f.c_str());
+  const std::string blender =
+      BlenderCommand(args.output_options, args.output, BlenderImportScriptPath());
+  if (!blender.empty()) std::printf("open in Blender (3.3 or newer):\n  %s\n", blender.c_str());
 }
 
 }  // namespace
@@ -78,7 +81,8 @@ void AddReconstructCommand(CLI::App& app) {
       "reconstruct",
       "Photo → 3D strand hair: face landmarks and alignment, hair mask, orientation maps X, the "
       "generator's orientation volume, strands grown and deformed to follow the photo. Writes "
-      "strands (.data .hair .usda .ply), volume.npy, the maps, mask and previews, report.json.");
+      "strands (.data .hair .usda .ply), the bust they sit on (bust.obj), volume.npy, the maps, "
+      "mask and previews, report.json, and prints the command that opens the hair in Blender.");
   cmd->add_option("photo", args->photo, "Portrait photo (JPEG or PNG)")->required();
   cmd->add_option("-o,--output", args->output,
                   "Output folder (created; nothing is left in it on "

@@ -116,6 +116,43 @@ std::string DefaultModelPath() {
   return candidates.empty() ? std::string("models/") + kDefaultModelName : candidates.front();
 }
 
+std::string BlenderImportScriptPath() {
+  std::vector<fs::path> candidates;
+  const std::string exe = ExecutableFolder();
+  if (!exe.empty()) candidates.push_back(fs::path(exe).parent_path() / "scripts");
+  if (*HAIRGAN_SOURCE_DIR) candidates.push_back(fs::path(HAIRGAN_SOURCE_DIR) / "scripts");
+  for (const fs::path& folder : candidates) {
+    const fs::path script = folder / "blender_import_hair.py";
+    if (fs::is_regular_file(script)) return script.lexically_normal().string();
+  }
+  return "";
+}
+
+std::string BlenderCommand(const OutputOptions& options, const std::string& output_dir,
+                           const std::string& script) {
+  const auto& formats = options.strand_formats;
+  const auto writes = [&](const char* ext) {
+    return std::find(formats.begin(), formats.end(), ext) != formats.end();
+  };
+  const char* hair = writes(".data") ? "hair.data" : writes(".hair") ? "hair.hair" : nullptr;
+  if (script.empty() || !hair) return "";
+  // A word as a POSIX shell reads it: as is when it holds only safe characters, else quoted.
+  const auto quote = [](const std::string& word) {
+    const bool safe = !word.empty() && word.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789_./+-=:,@%") == std::string::npos;
+    if (safe) return word;
+    std::string quoted = "'";
+    for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+  };
+  std::string command =
+      "blender --python " + quote(script) + " -- " + quote((fs::path(output_dir) / hair).string());
+  if (options.write_bust)
+    command += " --bust " + quote((fs::path(output_dir) / "bust.obj").string());
+  return command;
+}
+
 net::LoadedGenerator LoadModelForReconstruction(const std::string& path) {
   if (!fs::is_regular_file(path)) {
     throw InvalidArgument("model file not found: " + path +
@@ -302,6 +339,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     };
     for (const std::string& ext : options.strand_formats)
       WriteHairModel(path("hair" + ext), r.hair);
+    if (options.write_bust) WriteMeshObj(path("bust.obj"), r.photo.posed_bust.Mesh());
     WriteVolumeNpy(path("volume.npy"), r.volume, false);
 #if HAIRGAN_HAS_VDB
     if (options.write_vdb) WriteVolumeVdb(path("volume.vdb"), r.volume);

@@ -127,12 +127,28 @@ struct OutputOptions {
   std::vector<std::string> strand_formats = {".data", ".hair", ".usda", ".ply"};
   int preview_size = 512;  // pixels per view of views.png, 64 .. 2048
   bool write_vdb = true;   // volume.vdb too (only in builds with OpenVDB)
+  // bust.obj: the mesh of the turned bust the strands were grown on (model space, metres, y up),
+  // so a DCC tool shows the hair on its head (scripts/blender_import_hair.py --bust).
+  bool write_bust = true;
   void Check() const;
 };
+
+// Where scripts/blender_import_hair.py is looked for, first existing wins: the folder `scripts/`
+// next to the executable's folder (build/hairgan → scripts/), the source tree's scripts/ (compiled
+// in). "" when neither exists.
+std::string BlenderImportScriptPath();
+
+// The command line that opens a reconstruction written by WriteReconstruction into `output_dir`
+// in Blender: `blender --python SCRIPT -- OUTPUT_DIR/hair.data --bust OUTPUT_DIR/bust.obj` (the
+// .hair file when no .data is written; no --bust without bust.obj), paths quoted for a POSIX shell
+// where needed. "" when `script` is empty or neither a .data nor a .hair file is written.
+std::string BlenderCommand(const OutputOptions& options, const std::string& output_dir,
+                           const std::string& script);
 
 // Writes the folder `output_dir`: new, empty, or an earlier reconstruction (with report.json),
 // which is replaced as a whole; any other existing folder is refused (InvalidArgument). Contents:
 //   hair.data / .hair / .usda / .ply   strands (model space, metres, root first)
+//   bust.obj      the turned bust's mesh, the head the strands sit on (OutputOptions::write_bust)
 //   volume.npy [3, D, H, W] float32 (+ volume.vdb)     x.npy [4, S, S] uint8 (maps × 255)
 //   aligned.png   the photo warped into the S × S model-space image
 //   mask.png      the hair mask (white = hair), editable and usable as --mask

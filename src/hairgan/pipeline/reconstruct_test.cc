@@ -145,13 +145,23 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
   std::vector<StageTime> timings = r.timings;
   const std::vector<std::string> files =
       WriteReconstruction(OutputOptions{}, r, m, out.string(), &timings);
-  for (const char* name : {"hair.data", "hair.hair", "hair.usda", "hair.ply", "volume.npy", "x.npy",
-                           "aligned.png", "mask.png", "orientation.png", "confidence.png",
-                           "depth.png", "overlay.png", "views.png", "report.json"}) {
+  for (const char* name :
+       {"hair.data", "hair.hair", "hair.usda", "hair.ply", "bust.obj", "volume.npy", "x.npy",
+        "aligned.png", "mask.png", "orientation.png", "confidence.png", "depth.png", "overlay.png",
+        "views.png", "report.json"}) {
     EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
     EXPECT_GT(fs::file_size(out / name), 0u) << name;
   }
   EXPECT_EQ(ReadHairModel((out / "hair.data").string()).strands.size(), r.hair.strands.size());
+  // bust.obj is the turned bust the strands were grown on (not the unturned one).
+  const TriangleMesh turned = r.photo.posed_bust.Mesh();
+  const TriangleMesh written = ReadMeshObj((out / "bust.obj").string());
+  ASSERT_EQ(written.vertices.size(), turned.vertices.size());
+  EXPECT_EQ(written.faces.size(), turned.faces.size());
+  double worst = 0;
+  for (size_t i = 0; i < turned.vertices.size(); ++i)
+    worst = std::max(worst, double((written.vertices[i] - turned.vertices[i]).norm()));
+  EXPECT_LT(worst, 1e-5);
   EXPECT_EQ(ReadVolumeNpy((out / "volume.npy").string()).VoxelCount(), r.volume.VoxelCount());
   const Image mask = ReadPng((out / "mask.png").string());
   EXPECT_EQ(mask.width, 128);
@@ -200,6 +210,25 @@ TEST(Reconstruct, MissingModelIsAClearError) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(WriteReconstruction, BlenderCommandOpensTheWrittenFiles) {
+  OutputOptions o;
+  EXPECT_EQ(BlenderCommand(o, "out/a", "/src/scripts/blender_import_hair.py"),
+            "blender --python /src/scripts/blender_import_hair.py -- out/a/hair.data --bust "
+            "out/a/bust.obj");
+  o.strand_formats = {".usda", ".hair"};
+  o.write_bust = false;
+  EXPECT_EQ(BlenderCommand(o, "my out/it's", "s.py"),
+            "blender --python s.py -- 'my out/it'\\''s/hair.hair'");
+  o.strand_formats = {".ply"};
+  EXPECT_EQ(BlenderCommand(o, "out", "s.py"), "");  // nothing the script reads
+  o.strand_formats = {".data"};
+  EXPECT_EQ(BlenderCommand(o, "out", ""), "");  // no script found
+  // The script is found from the build tree's executable or the compiled-in source folder.
+  const std::string script = BlenderImportScriptPath();
+  EXPECT_TRUE(fs::is_regular_file(script)) << "'" << script << "'";
+  EXPECT_EQ(fs::path(script).filename(), "blender_import_hair.py");
 }
 
 TEST(WriteReconstruction, FailureLeavesNothingBehind) {

@@ -18,6 +18,10 @@ packages=(
   libdlib-dev libdlib-data
   libopenvdb-dev libboost-iostreams-dev libtbb-dev
   python3-skimage python3-numpy
+  # Blender 3.4: tests/blender_import.sh runs scripts/blender_import_hair.py in it (~360 MB)
+  blender
+  # the development set of real portraits (tests/data/hair_masks/README.md)
+  python-matplotlib-data opencv-doc
 )
 # npm fetches the pinned npm packages below; Debian's npm when the machine has none.
 command -v npm >/dev/null || packages+=(npm)

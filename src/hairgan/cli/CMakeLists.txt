@@ -35,6 +35,7 @@ endfunction()
 hairgan_command(CONVERT convert_command.cc io)
 hairgan_command(INFO info_command.cc io)
 hairgan_command(RENDER render_command.cc render io)
+hairgan_command(VIEW view_command.cc viewer bust io)
 hairgan_command(ORIENT orient_command.cc orient io)
 hairgan_command(MODEL_INFO model_info_command.cc net)
 hairgan_command(TRAIN train_command.cc train)
@@ -46,6 +47,7 @@ hairgan_command(SYNTHESIZE synthesize_command.cc synth render io)
 hairgan_command(DATASET dataset_command.cc dataset orient render io)
 hairgan_command(PREDICT predict_command.cc net orient io)
 hairgan_command(PHOTO photo_command.cc photo io)
+hairgan_command(MATTE matte_command.cc photo net io)
 hairgan_command(RECONSTRUCT reconstruct_command.cc pipeline)
 
 # The error cases of `hairgan reconstruct` (exit status, message, nothing left behind).
@@ -54,4 +56,13 @@ if(TARGET hairgan_pipeline)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/reconstruct_errors.sh $<TARGET_FILE:hairgan>
                    ${CMAKE_SOURCE_DIR}/examples/astronaut.png)
 endif()
+
+# hairgan's output in Debian's Blender, headless (scripts/blender_import_hair.py, the default OBJ).
+if(TARGET hairgan_hairgen AND TARGET hairgan_bust AND TARGET hairgan_render)
+  add_test(NAME cli.BlenderImport
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/blender_import.sh $<TARGET_FILE:hairgan>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.BlenderImport PROPERTIES TIMEOUT 120)
+endif()
 hairgan_command(EVALUATE_RECONSTRUCTION evaluate_reconstruction_command.cc pipeline)
+hairgan_command(EVALUATE_MASKS evaluate_masks_command.cc photo)

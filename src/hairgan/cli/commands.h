@@ -14,6 +14,7 @@ void AddVersionCommand(CLI::App& app);
 void AddConvertCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddViewCommand(CLI::App& app);
 void AddOrientCommand(CLI::App& app);
 void AddModelInfoCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
@@ -25,7 +26,9 @@ void AddSynthesizeCommand(CLI::App& app);
 void AddDatasetCommand(CLI::App& app);
 void AddPredictCommand(CLI::App& app);
 void AddPhotoCommand(CLI::App& app);
+void AddMatteCommand(CLI::App& app);
 void AddReconstructCommand(CLI::App& app);
 void AddEvaluateReconstructionCommand(CLI::App& app);
+void AddEvaluateMasksCommand(CLI::App& app);
 
 }  // namespace hairgan::cli

@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_RENDER
   hairgan::cli::AddRenderCommand(app);
 #endif
+#if HAIRGAN_COMMAND_VIEW
+  hairgan::cli::AddViewCommand(app);
+#endif
 #if HAIRGAN_COMMAND_ORIENT
   hairgan::cli::AddOrientCommand(app);
 #endif
@@ -58,11 +61,17 @@ int main(int argc, char** argv) {
 #if HAIRGAN_COMMAND_PHOTO
   hairgan::cli::AddPhotoCommand(app);
 #endif
+#if HAIRGAN_COMMAND_MATTE
+  hairgan::cli::AddMatteCommand(app);
+#endif
 #if HAIRGAN_COMMAND_RECONSTRUCT
   hairgan::cli::AddReconstructCommand(app);
 #endif
 #if HAIRGAN_COMMAND_EVALUATE_RECONSTRUCTION
   hairgan::cli::AddEvaluateReconstructionCommand(app);
+#endif
+#if HAIRGAN_COMMAND_EVALUATE_MASKS
+  hairgan::cli::AddEvaluateMasksCommand(app);
 #endif
   try {
     app.parse(argc, argv);

@@ -1,5 +1,6 @@
 # pipeline: photo → strands, `hairgan reconstruct` (DESIGN.md §1, paper §6).
 add_library(hairgan_pipeline
+  evaluate_reconstruction.cc
   reconstruct.cc
 )
 target_include_directories(hairgan_pipeline PUBLIC ${HAIRGAN_SRC})
@@ -11,7 +12,7 @@ target_compile_definitions(hairgan_pipeline PRIVATE
   HAIRGAN_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}")
 
 hairgan_add_test(hairgan_pipeline_test
-  SOURCES defects_test.cc reconstruct_test.cc
+  SOURCES defects_test.cc evaluate_reconstruction_test.cc reconstruct_test.cc
   LIBS hairgan_pipeline hairgan_train hairgan_dataset hairgan_hairgen)
 if(TARGET hairgan_pipeline_test)
   target_compile_definitions(hairgan_pipeline_test PRIVATE

@@ -75,17 +75,17 @@ TEST(Pairs, TinyPairShapesRangesAndDeterminism) {
 }
 
 // The same Gabor code that runs on photos, on a rendered procedural hairstyle, against the
-// projected direction of the front-most strand. Issue 3 asks for ≥ 90 % of confident pixels within
-// 5°, which the swirl test below checks; on a hairstyle it is not reached. Measured (S = 512, 3k
-// strands, session 5's hairgen), share of the mask with C ≥ 0.5 and within 5° / 10° of those:
+// projected direction of the front-most strand. The goal is ≥ 90 % of confident pixels within 5°,
+// which the swirl test below checks; on a hairstyle it is not reached. Measured (S = 512, 3k
+// strands), share of the mask with C ≥ 0.5 and within 5° / 10° of those:
 //   q = 1 (V normalised by its maximum, the authors' choice), 3 iterations: 5.3 %, 52.1 % / 74.2 %;
 //   q = 0.9 (the default), 3 iterations: 43.9 %, 38.5 % / 55.1 %;
 //   quadrature energy, 1 iteration: 67.2 %, 50.0 % / 68.7 %;
 //   quadrature + fill outside the mask (4 px): 78.1 %, 52.1 % / 70.9 %.
 // Against the orientation of all the hair seen at the pixel it is 2–5 points higher. The strands'
 // own frizz is a large part of the rest: the same hairstyle without frizz gives 60.2 % within 5°
-// (quadrature), with half its frizz 56.1 %. Session 4's generator, whose frizz was point-to-point
-// noise that averaged out under the Gabor window (and looked woolly), gave 56.4 %. Other Gabor
+// (quadrature), with half its frizz 56.1 %. Frizz made of point-to-point noise (independent per
+// point), which averaged out under the Gabor window (and looked woolly), gave 56.4 %. Other Gabor
 // scales, more orientations and a smoothed reference do not reach the goal either (docs/orient.md).
 // The bounds below are floors at the measured levels (guards against getting worse, not the goal).
 // Where the errors lie (error map of the quadrature run without frizz): the crown and parting,
@@ -174,7 +174,7 @@ TEST(Pairs, RenderedHairstyleOrientationKeepsItsMeasuredAccuracy) {
 // cm around the head centre, 25 cm long, at depths 0–5 cm, so they overlap and cross each other's
 // ends), drawn by the renderer with random training appearances (colour, light, highlights,
 // jitter). Every strand at a pixel runs the same way, so the projected strand direction there is
-// well defined, and this is the check of issue 3: ≥ 90 % of the confident mask pixels (C ≥ 0.5)
+// well defined, and this is the check of the goal: ≥ 90 % of the confident mask pixels (C ≥ 0.5)
 // within 5° of it. Measured (S = 512, appearances of Rng seeds 1–4):
 //   quadrature, 1 iteration: 72 / 56 / 83 / 69 % of the mask confident, within 5°: 92.5 / 93.2 /
 //   92.1 / 92.8 %;

@@ -47,7 +47,7 @@ struct SampleRecord {
 // the dataset builder records it in the manifest ("orient"), training copies it into the model
 // file's meta ("orient"), and reconstruct computes a photo's maps the same way
 // (pipeline/reconstruct.h PhotoOptionsForModel). Absent from a manifest or a model file = these
-// defaults, the authors' method, which every dataset before session 5 used.
+// defaults, the authors' method (datasets built before the manifest recorded a recipe used it).
 struct OrientRecipe {
   bool quadrature = false;       // OrientOptions::quadrature
   double mask_fill_sigma = 0.0;  // OrientOptions::mask_fill_sigma, pixels

@@ -146,7 +146,7 @@ constexpr double kEarCoverLength = 0.08;
 // creases above, in front of and behind the ears with a gentle slope: hair that comes down the side
 // of the head slides out over the ear and covers it. (Pushing it radially off a sphere in the ear
 // parted it around the ear and left the ear bare in a hole of hair; pushing it sideways onto the
-// proxy made a step in the outline, wings at ear height: both seen on bob renders, session 5.)
+// proxy made a step in the outline, wings at ear height: both seen on bob renders.)
 double HairBodyDistance(const Bust& bust, const HeadFrame& f, const Vec3& p) {
   double d = bust.SignedDistance(p);
   for (int e = 0; e < 2; ++e) {
@@ -327,8 +327,8 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     } else if (f.Local(next).y() > f.shell_bottom_y) {
       // Styled hair over the upper head stays in a shell: it lies on the layers below. The shell
       // is measured from the bust and the ear proxies together: from the bust alone it pulled
-      // the hair into the creases in front of and behind the ears and left them bare (session 5:
-      // 2–12 strands per 4 mm cell over the ear against ~100 beside it, on a bob).
+      // the hair into the creases in front of and behind the ears and left them bare (2–12
+      // strands per 4 mm cell over the ear against ~100 beside it, on a bob).
       const double shell_sd =
           over_ears && NearEars(f, next, 0) ? HairBodyDistance(bust, f, next) : sd;
       const double shell = margin + plan.shell;
@@ -487,8 +487,8 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
           // The wave's phase follows the height on the head, not the arc length: locks from roots
           // at different heights wave in step, in bands across the hair, as set waves do. (By arc
           // length with a random phase per clump, neighbouring locks crossed at ±40–60° in a
-          // lattice: seen on long wavy renders, session 5.) The clump phase shifts it by up to ±¼
-          // of a period.
+          // lattice: seen on long wavy renders.) The clump phase shifts it by up to ±¼ of a
+          // period.
           // It moves the strand sideways within the hair sheet (t × the outward direction from the
           // head centre, the same for every strand passing a place, whatever path it came by; the
           // transported frame differed between neighbours and gave a herringbone) and a little

@@ -233,10 +233,10 @@ TEST(GenerateHairstyle, FringeHangsOverForeheadAboveTheBrows) {
 // only outside the side of the head next to it. Per 4 mm cell of (y, z) over the right ear (where
 // the bust reaches beyond x = 9 cm: only the ear does) and over the head behind and in front of it,
 // the number of strands with a point outside the bust surface there. Measured on this long straight
-// style (3,000 strands): 3.0 per ear cell against 10.5 beside it (0.29); session 4's generator,
-// whose shell pulled the hair into the creases around the ear, 0.9 against 11.9 (0.08). (On the
-// test's bob both generators give about 0.3; on the bob of `hairgan hairstyles --seed 4242`, whose
-// renders showed the ear bare, 0.22 before and 0.34 now.)
+// style (3,000 strands): 3.0 per ear cell against 10.5 beside it (0.29); with the shell measured
+// from the bust alone, which pulled the hair into the creases around the ear, 0.9 against 11.9
+// (0.08). (On the test's bob both give about 0.3; on the bob of `hairgan hairstyles --seed 4242`,
+// whose renders showed the ear bare with the bust-only shell, 0.22 with it and 0.34 now.)
 TEST(GenerateHairstyle, HairLongerThanTheEarsCoversThem) {
   const Bust& bust = TestBust();
   HairstyleParams p = TestParams(4, 3000);  // long straight
@@ -278,9 +278,10 @@ TEST(GenerateHairstyle, HairLongerThanTheEarsCoversThem) {
 }
 
 // Frizz bends strands smoothly: over the last third of short straight strands with 100 points
-// (about 1.2 mm apart), the turning angle between consecutive segments stays small. Session 4's
-// point-to-point frizz kinked them (measured on this style: median 43.5°, 90th percentile 96.5°;
-// renders of short cuts looked woolly); the value noise over arc length gives 2.7° / 7.2°.
+// (about 1.2 mm apart), the turning angle between consecutive segments stays small. Point-to-point
+// frizz (independent noise per point) kinked them (measured on this style: median 43.5°, 90th
+// percentile 96.5°; renders of short cuts looked woolly); the value noise over arc length gives
+// 2.7° / 7.2°.
 TEST(GenerateHairstyle, FrizzBendsShortHairSmoothly) {
   HairstyleParams p = TestParams(1, 300);  // short layered
   p.points_per_strand = 100;

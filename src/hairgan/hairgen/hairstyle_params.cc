@@ -153,8 +153,8 @@ HairstyleParams RandomHairstyleParams(Family family, Rng& rng) {
       p.clump_strength = rng.Uniform(0.1, 0.35);
       break;
     case Family::kShortLayered:
-      // Longer on top, short at the sides and the nape (ears half or fully shown): before session
-      // 4 the sides were 55–90 % of the top and the cut read as a rounded bob.
+      // Longer on top, short at the sides and the nape (ears half or fully shown): with sides at
+      // 55–90 % of the top the cut read as a rounded bob.
       p.length_top = rng.Uniform(0.13, 0.21);
       p.length_nape = rng.Uniform(0.35, 0.7);
       p.length_side = rng.Uniform(0.35, 0.65);

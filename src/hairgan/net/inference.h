@@ -1,4 +1,4 @@
-// Fast inference of the generator on CPU (issue 4 item 6).
+// Fast inference of the generator on CPU.
 //
 // FastGeneratorForward computes the same function as `generator->forward(maps)` (to float rounding,
 // tested at 1e-4) without autograd, with

@@ -1,4 +1,4 @@
-// The Hair-GANs / NeuralHDHair lab layout of the network input X (issue 3 item 6).
+// The Hair-GANs / NeuralHDHair lab layout of the network input X.
 //
 // A lab sample folder holds three 8-bit PNGs of S × S pixels (S = 1024 in the lab data):
 //   Ori.png    RGB: R = (dx + 1)/2, G = (dy + 1)/2 of the unit 2D growth direction, B = 0;

@@ -64,7 +64,8 @@
 // (seen on a 512² render of long straight hair: 88° on the strands, random angles at C < 0.1
 // between them). The energy sqrt(even² + odd²) does not depend on the phase. The bank then holds
 // 2N kernels (factored together, so r roughly doubles and so does the time). Measured on that
-// render against the front-most strand's direction (dataset/pairs_test.cc, session 4's hairgen):
+// render against the front-most strand's direction (dataset/pairs_test.cc, with hairgen's former
+// point-to-point frizz; that test holds today's figures):
 // 1 iteration, C ≥ 0.5 on 69 % of the mask instead of 42 %, and within 5° on 56 % of those instead
 // of 40 % (even, 3 iterations). Feeding V back helps the rectified responses (it fills the stripes)
 // but not the energy, whose V has no stripes to fill: use iterations = 1 with quadrature.

@@ -63,7 +63,7 @@ TEST(CrownCover, WeakCrownGetsItsRootsBack) {
       n_reference, n_bare, n_covered, (long long)covered.crown_stats.enclosed,
       (long long)covered.crown_stats.voxels_added);
   EXPECT_GT(n_reference, 50);
-  EXPECT_LT(n_bare, n_reference / 10);    // the bald patch of the issue
+  EXPECT_LT(n_bare, n_reference / 10);    // the bald patch a weak crown leaves
   EXPECT_GT(n_covered, n_reference / 2);  // covered again
   EXPECT_GT(covered.crown_stats.voxels_added, 0);
   for (const Strand& s : covered.hair.strands) {

@@ -5,6 +5,7 @@ add_library(hairgan_net
   model_file.cc
   networks.cc
   tfjs_graph.cc
+  tfjs_image_model.cc
 )
 target_include_directories(hairgan_net PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_net PUBLIC hairgan_core ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/io/png.h"
+#include "hairgan/net/tfjs_image_model.h"
 
 namespace hairgan::net {
 namespace {
@@ -863,6 +864,43 @@ TEST(TfjsGraph, RunTimeShapeErrors) {
          "node 'up' (Conv2DBackpropInput): out_backprop is 4 × 4, but a "
          "Conv2D of the input_sizes [1, 10, 8, 1] gives 5 × 4"});
   }
+}
+
+TEST(TfjsGraph, ImageModelInterface) {
+  torch::manual_seed(10);
+  const torch::Tensor f = Random({3, 3, 2, 3});
+  TestGraph g;
+  g.Placeholder("x", {-1, 5, 4, 2});
+  g.ConstFloat("f", f);
+  g.Op("conv", "Conv2D", {"x", "f"},
+       {{"strides", IntList({1, 2, 2, 1})}, {"padding", Str("SAME")}});
+  const std::string path = g.Write("image_model");
+  const TfjsImageModel model = TfjsImageModel::Load(path);
+  EXPECT_EQ(model.input_width(), 4);
+  EXPECT_EQ(model.input_height(), 5);
+  EXPECT_EQ(model.input_channels(), 2);
+  Image image(4, 5, 2);
+  for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::sin(0.7 * i);
+  const std::vector<Image> out = model.Run(image);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].width, 2);
+  EXPECT_EQ(out[0].height, 3);
+  ASSERT_EQ(out[0].channels, 3);
+  const torch::Tensor x = torch::from_blob(image.pixels.data(), {1, 5, 4, 2}).clone();
+  const torch::Tensor want =
+      ReferenceConv(x, f, 2, 2, 1, 1, ReferencePads("SAME", 5, 4, 3, 3, 2, 2), false);
+  EXPECT_LE(
+      MaxAbsDiff(torch::from_blob(const_cast<float*>(out[0].pixels.data()), {1, 3, 2, 3}), want),
+      1e-4);
+  ExpectError<InvalidArgument>([&] { model.Run(Image(5, 4, 2)); },
+                               {path, "must be 4 x 5 x 2, is 5 x 4 x 2"});
+  // Not an image input.
+  TestGraph flat;
+  flat.Placeholder("v", {1, 6});
+  flat.Op("out", "Relu", {"v"});
+  const std::string flat_path = flat.Write("image_model_flat");
+  ExpectError<FormatError>([&] { TfjsImageModel::Load(flat_path); },
+                           {flat_path, "input 'v' is not an image [1, H, W, C]"});
 }
 
 // The MediaPipe selfie model that scripts/setup.sh installs, on the example photo (512² → 256² by

@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "hairgan/core/errors.h"
-#include "hairgan/net/tfjs_graph.h"
+#include "hairgan/net/tfjs_image_model.h"
 
 #ifndef HAIRGAN_SOURCE_DIR
 #define HAIRGAN_SOURCE_DIR ""
@@ -35,7 +35,7 @@ std::string ExecutableFolder() {
 }
 
 struct LoadedMatteModel {
-  net::TfjsGraphModel graph;
+  net::TfjsImageModel model;
   int size = 0;  // S of the [1, S, S, 3] input
 };
 
@@ -50,7 +50,7 @@ std::shared_ptr<const LoadedMatteModel> CachedModel(const std::string& path) {
                   ", or set HAIRGAN_PERSON_MATTE_MODEL to the path of selfie.json)");
   auto model = std::make_shared<LoadedMatteModel>();
   try {
-    model->graph = net::TfjsGraphModel::Load(path);
+    model->model = net::TfjsImageModel::Load(path);
   } catch (const FormatError& e) {
     // e.what() is "<json>: <problem>"; keep the file and add how to repair it.
     std::string problem = e.what();
@@ -61,12 +61,11 @@ std::shared_ptr<const LoadedMatteModel> CachedModel(const std::string& path) {
   } catch (const IoError& e) {
     throw IoError(std::string(e.what()) + " (person matte model; " + kSetupHint + ")");
   }
-  const std::vector<int64_t>& shape = model->graph.input_shape();
-  if (shape.size() != 4 || shape[1] <= 0 || shape[1] != shape[2] || shape[3] != 3 ||
-      (shape[0] != 1 && shape[0] != -1) || model->graph.output_names().size() != 1)
+  const net::TfjsImageModel& m = model->model;
+  if (m.input_width() != m.input_height() || m.input_channels() != 3 || m.output_count() != 1)
     throw FormatError(path, -1,
                       "not a person matte model: needs one [1, S, S, 3] input and one output");
-  model->size = static_cast<int>(shape[1]);
+  model->size = m.input_width();
   cache.emplace(path, model);
   return model;
 }
@@ -121,18 +120,16 @@ PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& r
   const int fit_h = std::clamp(static_cast<int>(std::lround(k * h)), 1, s);
   const int off_x = (s - fit_w) / 2, off_y = (s - fit_h) / 2;
   const cv::Mat photo(h, w, CV_32FC3, const_cast<float*>(rgb_photo.pixels.data()));
-  torch::Tensor input = torch::full({1, s, s, 3}, static_cast<float>(options.pad_value));
-  cv::Mat canvas(s, s, CV_32FC3, input.data_ptr<float>());
+  Image input(s, s, 3, static_cast<float>(options.pad_value));
+  cv::Mat canvas(s, s, CV_32FC3, input.pixels.data());
   cv::Mat fitted = canvas(cv::Rect(off_x, off_y, fit_w, fit_h));
   cv::resize(photo, fitted, fitted.size(), 0, 0,
              fit_w < w || fit_h < h ? cv::INTER_AREA : cv::INTER_LINEAR);
   CheckArgument(fitted.data == canvas.data + (off_y * s + off_x) * 3 * sizeof(float),
                 "ComputePersonMatte: resize did not write in place");
 
-  const std::vector<torch::Tensor> result = model->graph.Run(input);
-  const torch::Tensor prob = result.at(0);
-  if (prob.dim() != 4 || prob.size(0) != 1 || prob.size(1) != s || prob.size(2) != s ||
-      prob.size(3) != 1)
+  const Image prob = model->model.Run(input).at(0);
+  if (prob.width != s || prob.height != s || prob.channels != 1)
     throw FormatError(out.model_path, -1,
                       "not a person matte model: its output is not [1, " + std::to_string(s) +
                           ", " + std::to_string(s) + ", 1]");
@@ -145,7 +142,7 @@ PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& r
   out.scale_y = static_cast<double>(fit_h) / h;
   out.offset_x = off_x;
   out.offset_y = off_y;
-  const cv::Mat matte = cv::Mat(s, s, CV_32F, const_cast<float*>(prob.data_ptr<float>()))(
+  const cv::Mat matte = cv::Mat(s, s, CV_32F, const_cast<float*>(prob.pixels.data()))(
                             cv::Rect(off_x, off_y, fit_w, fit_h))
                             .clone();
   const cv::Mat m = (cv::Mat_<double>(2, 3) << out.scale_x, 0, 0.5 * out.scale_x - 0.5, 0,

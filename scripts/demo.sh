@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job on what hairgan has today, end to end on the CPU (no network yet: the shipped default
-# model and `hairgan reconstruct` photo → 3D come with issue 6):
+# The synthetic round trip without the network, end to end on the CPU (the photo → 3D path is
+# `hairgan reconstruct PHOTO`, README):
 #   procedural hairstyle → render → orientation maps → voxelised orientation volume → strands
 #   synthesised back from the volume → strand files (.data .hair .usda .ply) + previews.
 # Usage: bash scripts/demo.sh [OUT_DIR]   (default out/demo); about a minute on 2 cores.

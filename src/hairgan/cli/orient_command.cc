@@ -12,6 +12,7 @@
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
 #include "hairgan/core/progress.h"
+#include "hairgan/io/picture_size.h"
 #include "hairgan/io/png.h"
 #include "hairgan/orient/direction.h"
 #include "hairgan/orient/lab_maps.h"
@@ -31,7 +32,13 @@ struct OrientArgs {
 // Reads a picture with OpenCV (any format it knows); `flags` as for cv::imread.
 cv::Mat ReadPicture(const std::string& path, int flags, const char* what) {
   if (!std::filesystem::exists(path)) throw IoError(path + ": no such file (" + what + ")");
-  cv::Mat picture = cv::imread(path, flags);
+  CheckPictureHeaderSize(ReadFileBytes(path), path);  // IoError for a folder
+  cv::Mat picture;
+  try {
+    picture = cv::imread(path, flags);
+  } catch (const cv::Exception& e) {
+    throw FormatError(path, -1, std::string("cannot decode the ") + what + ": " + e.err);
+  }
   if (picture.empty()) throw FormatError(path, -1, std::string("cannot decode the ") + what);
   return picture;
 }

@@ -14,7 +14,13 @@
 
 namespace hairgan {
 
+void RefuseFolder(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a folder, not a file");
+}
+
 std::vector<uint8_t> ReadFileBytes(const std::string& path) {
+  RefuseFolder(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open for reading: " + std::strerror(errno));
   in.seekg(0, std::ios::end);

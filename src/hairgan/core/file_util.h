@@ -13,8 +13,14 @@
 
 namespace hairgan {
 
-// The bytes of a file; throws IoError naming the path when it cannot be opened or read.
+// The bytes of a file; throws IoError naming the path when it is a folder or cannot be opened or
+// read.
 std::vector<uint8_t> ReadFileBytes(const std::string& path);
+
+// Throws IoError "<path>: is a folder, not a file" when `path` names a folder (an ifstream opens a
+// folder without complaint on Linux and reports a nonsense size for it). For readers that look at
+// a path before they read it.
+void RefuseFolder(const std::string& path);
 
 // Calls write(stream) on a temporary file next to `path`, then renames it to `path`. If `write`
 // throws, or the stream fails, the temporary file is removed and the error propagates (IoError for

@@ -91,6 +91,19 @@ TEST(Npy, MalformedFilesAreRefusedWithFileAndOffset) {
   std::remove(path.c_str());
 }
 
+TEST(ReadFileBytes, AFolderIsAnIoErrorNamingIt) {
+  const std::string folder = TempPath("folder");
+  std::filesystem::create_directories(folder);
+  try {
+    ReadFileBytes(folder);
+    ADD_FAILURE() << "no error for a folder";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), folder + ": is a folder, not a file");
+  }
+  EXPECT_THROW(ReadNpy(folder), IoError);
+  std::filesystem::remove(folder);
+}
+
 TEST(AtomicWrite, FailedWriteLeavesNothing) {
   const std::string path = TempPath("atomic.bin");
   std::remove(path.c_str());

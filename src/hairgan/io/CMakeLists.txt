@@ -1,6 +1,7 @@
 add_library(hairgan_io
   cyhair.cc
   hair_stats.cc
+  picture_size.cc
   png.cc
   strand_export.cc
   strand_io.cc

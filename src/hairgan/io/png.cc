@@ -10,6 +10,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
+#include "hairgan/io/picture_size.h"
 
 namespace hairgan {
 namespace {
@@ -96,6 +97,12 @@ Image ReadPng(const std::string& path) {
   png.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&png, file.data(), file.size())) {
     throw FormatError(path, 0, std::string("not a readable PNG: ") + png.message);
+  }
+  try {
+    CheckImageSize(path, "PNG", png.width, png.height);  // before the pixel buffer is allocated
+  } catch (...) {
+    png_image_free(&png);
+    throw;
   }
   int channels = PNG_IMAGE_SAMPLE_CHANNELS(png.format);
   static const png_uint_32 formats[] = {PNG_FORMAT_GRAY, PNG_FORMAT_GA, PNG_FORMAT_RGB,

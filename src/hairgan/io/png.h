@@ -19,7 +19,8 @@ using PngText = std::map<std::string, std::string>;
 // tEXt chunks right after the header. Atomic. Throws InvalidArgument for a bad keyword or text.
 void WritePng(const std::string& path, const Image& image, const PngText& text = {});
 // Reads any PNG (palette, grey, 16-bit, alpha...) as 8-bit samples with its own channel count
-// (1, 2, 3 or 4). Throws IoError / FormatError naming the file.
+// (1, 2, 3 or 4). Throws IoError / FormatError naming the file; FormatError, from the header,
+// for a picture of more than kMaxImagePixels (io/picture_size.h).
 Image ReadPng(const std::string& path);
 // The tEXt chunks of a PNG file (zTXt / iTXt are not read). Throws IoError / FormatError naming
 // the file when it is not a PNG.

@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "hairgan/core/errors.h"
+#include "hairgan/core/file_util.h"
+#include "hairgan/io/picture_size.h"
 
 namespace hairgan {
 namespace {
@@ -44,6 +46,62 @@ TEST(Png, TextChunksRoundTripAndKeepThePixels) {
   EXPECT_THROW(WritePng(path, image, {{" lead", "x"}}), InvalidArgument);
   EXPECT_THROW(WritePng(path, image, {{std::string(80, 'k'), "x"}}), InvalidArgument);
   std::remove(path.c_str());
+}
+
+// CRC-32 (PNG / zlib polynomial, reflected), to forge a header libpng accepts.
+uint32_t Crc32(const uint8_t* data, size_t size) {
+  uint32_t crc = 0xFFFFFFFFu;
+  for (size_t i = 0; i < size; ++i) {
+    crc ^= data[i];
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+TEST(Png, OversizedHeaderIsRefusedBeforeDecoding) {
+  const std::string path = (std::filesystem::temp_directory_path() / "hairgan_png_big.png").string();
+  WritePng(path, Image(4, 3, 3, 0.5f));
+  std::vector<uint8_t> bytes = ReadFileBytes(path);
+  // IHDR: length at 8, type at 12, width and height at 16 and 20, CRC of type + data at 29.
+  const uint8_t size[8] = {0, 1, 0x86, 0xA0, 0, 1, 0x86, 0xA0};  // 100000 x 100000
+  std::copy(size, size + 8, bytes.begin() + 16);
+  const uint32_t crc = Crc32(bytes.data() + 12, 17);
+  for (int i = 0; i < 4; ++i) bytes[29 + i] = static_cast<uint8_t>(crc >> (24 - 8 * i));
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                              static_cast<std::streamsize>(bytes.size()));
+  try {
+    ReadPng(path);
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_EQ(std::string(e.what()), path +
+                                         ": PNG picture of 100000 x 100000 pixels is larger than "
+                                         "hairgan's limit of 100000000 pixels");
+  }
+  std::remove(path.c_str());
+}
+
+TEST(PictureSize, LimitAndJpegFrameHeader) {
+  EXPECT_NO_THROW(CheckImageSize("a.png", "PNG", 10000, 10000));  // exactly 100 million
+  EXPECT_THROW(CheckImageSize("a.png", "PNG", 10001, 10000), FormatError);
+  EXPECT_THROW(CheckImageSize("a.png", "PNG", 0, 10), FormatError);
+  // SOI, an APP0 segment of 16 bytes, a fill byte, SOF2 (progressive): length 17, precision 8,
+  // height 0x3000 = 12288, width 0x2800 = 10240 (125.8 million pixels).
+  std::vector<uint8_t> jpeg = {0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x10};
+  jpeg.resize(jpeg.size() + 14, 0);
+  const std::vector<uint8_t> sof = {0xFF, 0xFF, 0xC2, 0x00, 0x11, 0x08, 0x30, 0x00, 0x28, 0x00};
+  jpeg.insert(jpeg.end(), sof.begin(), sof.end());
+  try {
+    CheckPictureHeaderSize(jpeg, "b.jpg");
+    ADD_FAILURE();
+  } catch (const FormatError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "b.jpg: JPEG picture of 10240 x 12288 pixels is larger than hairgan's limit of "
+              "100000000 pixels");
+  }
+  jpeg[jpeg.size() - 4] = 0x10;  // height 4096: 41.9 million pixels pass
+  EXPECT_NO_THROW(CheckPictureHeaderSize(jpeg, "b.jpg"));
+  const std::vector<uint8_t> text = {'n', 'o', 't', ' ', 'a', ' ', 'p', 'i', 'c'};
+  EXPECT_NO_THROW(CheckPictureHeaderSize(text, "c.txt"));  // left to the decoder
 }
 
 TEST(Png, GarbageIsAFormatErrorNamingTheFile) {

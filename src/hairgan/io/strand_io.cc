@@ -27,6 +27,7 @@ std::vector<std::string> WritableStrandExtensions() {
 }
 
 HairModel ReadHairModel(const std::string& path, const StrandReadOptions& options) {
+  RefuseFolder(path);  // before the extension, which a folder usually lacks
   const std::string ext = FileExtension(path);
   if (ext == ".data") return ReadUscDataFile(path);
   if (ext == ".hair") return ReadHairFile(path, options.hair);

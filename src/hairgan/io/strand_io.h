@@ -36,6 +36,8 @@ struct StrandWriteOptions {
 std::vector<std::string> ReadableStrandExtensions();
 std::vector<std::string> WritableStrandExtensions();
 
+// Reads .data or .hair by the extension. Throws IoError for a folder or an unreadable file,
+// InvalidArgument for another extension (naming the readable ones), FormatError from the reader.
 HairModel ReadHairModel(const std::string& path, const StrandReadOptions& options = {});
 void WriteHairModel(const std::string& path, const HairModel& model,
                     const StrandWriteOptions& options = {});

@@ -352,6 +352,16 @@ TEST(StrandIo, ExtensionsChooseTheFormat) {
     EXPECT_NE(std::string(e.what()).find(".data, .hair"), std::string::npos) << e.what();
   }
   EXPECT_THROW(ReadHairModel(tmp.Path("missing.hair")), IoError);
+  // A folder is named as one, with or without a strand extension.
+  for (const std::string name : {"folder", "folder.data"}) {
+    std::filesystem::create_directories(tmp.Path(name));
+    try {
+      ReadHairModel(tmp.Path(name));
+      ADD_FAILURE() << name;
+    } catch (const IoError& e) {
+      EXPECT_EQ(std::string(e.what()), tmp.Path(name) + ": is a folder, not a file");
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

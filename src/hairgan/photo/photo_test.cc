@@ -130,6 +130,42 @@ TEST(ReadPhoto, TruncatedFilesNameTheFile) {
   EXPECT_THROW(ReadPhoto(missing), IoError);
 }
 
+TEST(ReadPhoto, OversizedHeadersAndFoldersAreRefusedByName) {
+  // A PNG whose IHDR claims 12000 x 9000 pixels (108 million, over the 100 million limit).
+  std::vector<uint8_t> png = ReadFileBytes(kAstronaut);
+  const uint8_t png_size[8] = {0, 0, 0x2E, 0xE0, 0, 0, 0x23, 0x28};  // 12000, 9000 big-endian
+  std::copy(png_size, png_size + 8, png.begin() + 16);
+  const std::string png_path = TempPath("oversized.png");
+  WriteBytes(png_path, png);
+  EXPECT_EQ(ErrorMessage([&] { ReadPhoto(png_path); }),
+            png_path + ": PNG picture of 12000 x 9000 pixels is larger than hairgan's limit of "
+                       "100000000 pixels");
+
+  // A real JPEG whose start-of-frame claims 20000 x 20000 pixels (height first in the segment).
+  std::vector<uint8_t> jpeg;
+  cv::imencode(".jpg", cv::Mat(32, 64, CV_8UC3, cv::Scalar(10, 20, 30)), jpeg);
+  size_t sof = 2;
+  while (sof + 1 < jpeg.size() && !(jpeg[sof] == 0xFF && jpeg[sof + 1] == 0xC0)) ++sof;
+  ASSERT_LT(sof + 9, jpeg.size());
+  ASSERT_EQ(jpeg[sof + 5] * 256 + jpeg[sof + 6], 32);
+  ASSERT_EQ(jpeg[sof + 7] * 256 + jpeg[sof + 8], 64);
+  const std::string jpeg_ok = TempPath("small.jpg");
+  WriteBytes(jpeg_ok, jpeg);
+  EXPECT_EQ(ReadPhoto(jpeg_ok).width, 64);
+  const uint8_t jpeg_size[4] = {0x4E, 0x20, 0x4E, 0x20};  // 20000, 20000
+  std::copy(jpeg_size, jpeg_size + 4, jpeg.begin() + sof + 5);
+  const std::string jpeg_path = TempPath("oversized.jpg");
+  WriteBytes(jpeg_path, jpeg);
+  EXPECT_EQ(ErrorMessage([&] { ReadPhoto(jpeg_path); }),
+            jpeg_path + ": JPEG picture of 20000 x 20000 pixels is larger than hairgan's limit "
+                        "of 100000000 pixels");
+
+  const std::string folder = TempPath("a_folder");
+  fs::create_directories(folder);
+  EXPECT_EQ(ErrorMessage([&] { ReadPhoto(folder); }), folder + ": is a folder, not a file");
+  EXPECT_THROW(ReadPhoto(folder), IoError);
+}
+
 TEST(DetectFace, AstronautHasOnePlausibleFace) {
   const FaceDetection face = DetectFace({}, ReadPhoto(kAstronaut), kAstronaut);
   EXPECT_EQ(face.face_count, 1);

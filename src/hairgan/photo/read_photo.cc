@@ -7,6 +7,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
+#include "hairgan/io/picture_size.h"
 
 namespace hairgan {
 namespace {
@@ -33,6 +34,7 @@ void CheckJpegComplete(const std::vector<uint8_t>& bytes, const std::string& pat
 Image ReadPhoto(const std::string& path) {
   const std::vector<uint8_t> bytes = ReadFileBytes(path);  // IoError naming the path
   if (bytes.empty()) throw FormatError(path, 0, "empty file, not a picture");
+  CheckPictureHeaderSize(bytes, path);
   if (IsJpeg(bytes)) CheckJpegComplete(bytes, path);
   cv::Mat bgr;
   try {

@@ -8,8 +8,9 @@
 
 namespace hairgan::cli {
 
-// --strands, --no-crown-cover, --no-image-warp, --unsigned-roots, --no-deform. `options` must
-// outlive the parse (it lives in the command's shared arguments).
+// --strands, --no-crown-cover, --root-emergence, --no-image-warp, --unsigned-roots, --no-deform,
+// --no-trim, --trim-tolerance. `options` must outlive the parse (it lives in the command's shared
+// arguments).
 inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_option("--strands", options->growth.strand_count, "Scalp roots to grow")
       ->capture_default_str();
@@ -17,6 +18,10 @@ inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
       "--no-crown-cover", [options](int64_t) { options->crown.enabled = false; },
       "Do not give hair to the scalp that hair surrounds but the volume leaves bare (a parting "
       "or whorl the network predicts weakly)");
+  cmd->add_option("--root-emergence", options->growth.root_emergence_degrees,
+                  "Angle between a strand and the scalp where it emerges, degrees (0, 90]; 90 = "
+                  "along the scalp normal")
+      ->capture_default_str();
   cmd->add_flag(
       "--no-image-warp", [options](int64_t) { options->image_warp.enabled = false; },
       "Do not blend the image orientation into the front of the volume's field");
@@ -27,6 +32,12 @@ inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_flag(
       "--no-deform", [options](int64_t) { options->deform.enabled = false; },
       "Do not bend the visible strands towards the image orientation");
+  cmd->add_flag(
+      "--no-trim", [options](int64_t) { options->trim.enabled = false; },
+      "Do not cut strands where the front view shows them outside the photo's hair mask");
+  cmd->add_option("--trim-tolerance", options->trim.tolerance_px,
+                  "Pixels (at S) the hair mask is grown by before strands are cut at it, 0-64")
+      ->capture_default_str();
 }
 
 }  // namespace hairgan::cli

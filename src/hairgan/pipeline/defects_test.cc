@@ -21,10 +21,12 @@ ReconstructionMetrics MeasureAstronaut(bool crown_cover, double emergence_degree
   const ReconstructionMetrics m = MeasureReconstruction(r);
   std::printf(
       "astronaut, crown cover %s, emergence %.0f°: largest bare-scalp hole %lld px front, %lld px "
-      "back; %lld of %lld upper-head strands rise > 2 cm; silhouette IoU %.3f\n",
+      "back; %lld of %lld upper-head strands rise > 2 cm; silhouette IoU %.3f, precision %.3f, "
+      "recall %.3f\n",
       crown_cover ? "on" : "off", emergence_degrees, (long long)m.scalp_holes_front.largest,
       (long long)m.scalp_holes_back.largest, (long long)m.standing.standing,
-      (long long)m.standing.upper_head_strands, m.image.silhouette_iou);
+      (long long)m.standing.upper_head_strands, m.image.silhouette_iou, m.image.precision,
+      m.image.recall);
   return m;
 }
 
@@ -36,6 +38,20 @@ TEST(Defects, ExamplePhotoHasNoBaldCrownAndFewStandingStrands) {
   EXPECT_LE(m.scalp_holes_front.largest, 200);
   EXPECT_LT(m.standing.standing, m.standing.upper_head_strands * 3 / 100);
   EXPECT_GT(m.image.silhouette_iou, 0.83);
+}
+
+TEST(Defects, ExamplePhotoHairStaysInsideTheMaskAndFillsIt) {
+  // The front view against the mask used: the trim (synth/trim_to_mask.h) keeps the hair off
+  // what the photo shows as face or background. Measured: precision 0.964, recall 0.950 (without
+  // the trim 0.854 / 0.95 on the same mask).
+  SetThreadCount(0);
+  ReconstructOptions options;
+  const Reconstruction r = Reconstruct(options, kAstronaut, Bust::Procedural());
+  const ReconstructionMetrics m = MeasureReconstruction(r);
+  std::printf("astronaut front view against its mask: precision %.3f, recall %.3f, IoU %.3f\n",
+              m.image.precision, m.image.recall, m.image.silhouette_iou);
+  EXPECT_GE(m.image.precision, 0.95);
+  EXPECT_GE(m.image.recall, 0.9);
 }
 
 }  // namespace

@@ -6,13 +6,14 @@ add_library(hairgan_synth
   growth.cc
   synthesize.cc
   deform.cc
+  trim_to_mask.cc
 )
 target_include_directories(hairgan_synth PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_synth PUBLIC hairgan_core hairgan_bust)
 
 # The round trip on procedural hairstyles uses the hairgen and dataset layers (tests only).
 hairgan_add_test(hairgan_synth_test
-  SOURCES crown_cover_test.cc rough_shape_test.cc growth_test.cc synthesize_test.cc deform_test.cc roundtrip_test.cc
+  SOURCES crown_cover_test.cc rough_shape_test.cc growth_test.cc synthesize_test.cc deform_test.cc roundtrip_test.cc trim_to_mask_test.cc
   LIBS hairgan_synth hairgan_hairgen hairgan_dataset)
 
 if(HAIRGAN_BUILD_BENCH)

@@ -77,6 +77,7 @@ void SynthesisOptions::Check() const {
   image_warp.Check();
   growth.Check();
   deform.Check();
+  trim.Check();
 }
 
 void CheckOrientationVolume(const Volume& volume, const std::string& name) {
@@ -130,7 +131,10 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   DeformStats deform_stats;
   if (maps && options.deform.enabled)
     deform_stats = DeformStrandsToImage(options.deform, *maps, shape, &bust, &hair);
-  SynthesisResult result{std::move(hair), shape, stats, crown_stats, deform_stats};
+  TrimStats trim_stats;
+  if (maps && maps->channels >= 4 && options.trim.enabled)
+    trim_stats = TrimStrandsToMask(options.trim, *maps, &hair);
+  SynthesisResult result{std::move(hair), shape, stats, crown_stats, deform_stats, trim_stats};
   result.seconds_shape = t_shape;
   result.seconds_field = t_field;
   result.seconds_growth = Seconds(t0);

@@ -17,6 +17,7 @@
 #include "hairgan/synth/growth.h"
 #include "hairgan/synth/orientation_field.h"
 #include "hairgan/synth/rough_shape.h"
+#include "hairgan/synth/trim_to_mask.h"
 
 namespace hairgan {
 
@@ -40,6 +41,7 @@ struct SynthesisOptions {
   ImageWarpOptions image_warp;
   GrowthOptions growth;
   DeformOptions deform;  // with maps: strands bent to follow the image orientation (deform.h)
+  TrimOptions trim;  // with maps: strands cut where seen outside the hair mask (trim_to_mask.h)
   void Check() const;
 };
 
@@ -48,7 +50,8 @@ struct SynthesisResult {
   RoughShape shape;
   GrowthStats stats;
   CrownCoverStats crown_stats;
-  DeformStats deform_stats;                                         // zero without maps
+  DeformStats deform_stats;  // zero without maps
+  TrimStats trim_stats;      // zero without maps
   double seconds_shape = 0, seconds_field = 0, seconds_growth = 0;  // wall-clock timings
 };
 

@@ -37,6 +37,12 @@ if(HAIRGAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   include(GoogleTest)
+  # Rules that run (docs/STYLE.md): includes follow the layer order, C++ matches .clang-format.
+  add_test(NAME style.IncludeLayers
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_include_layers.py
+                   ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME style.ClangFormat
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_format.sh ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
 set(HAIRGAN_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -18,6 +18,8 @@ packages=(
   libdlib-dev libdlib-data
   libopenvdb-dev libboost-iostreams-dev libtbb-dev
   python3-skimage python3-numpy
+  # tests/check_format.sh (ctest style.ClangFormat) checks the C++ against .clang-format
+  clang-format
   # Blender 3.4: tests/blender_import.sh runs scripts/blender_import_hair.py in it (~360 MB)
   blender
   # the development set of real portraits (tests/data/hair_masks/README.md)

@@ -14,11 +14,11 @@ namespace hairgan {
 // returned picture is upright as a viewer shows it (OpenCV's IMREAD_COLOR behaviour, verified by
 // the test with a hand-written APP1 segment).
 //
-// Throws IoError when the file does not exist, is a folder or cannot be read; FormatError naming the
-// file when it cannot be decoded, when the header of a PNG or JPEG gives more than kMaxImagePixels
-// (io/picture_size.h; checked before decoding), or when a JPEG is truncated: OpenCV (libjpeg)
-// decodes a truncated JPEG with only a warning and grey rows at the bottom, so the file must
-// contain an end-of-image marker (FF D9) after its last start-of-scan marker (FF DA).
+// Throws IoError when the file does not exist, is a folder or cannot be read; FormatError naming
+// the file when it cannot be decoded, when the header of a PNG or JPEG gives more than
+// kMaxImagePixels (io/picture_size.h; checked before decoding), or when a JPEG is truncated: OpenCV
+// (libjpeg) decodes a truncated JPEG with only a warning and grey rows at the bottom, so the file
+// must contain an end-of-image marker (FF D9) after its last start-of-scan marker (FF DA).
 Image ReadPhoto(const std::string& path);
 
 }  // namespace hairgan

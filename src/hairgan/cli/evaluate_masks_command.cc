@@ -21,8 +21,8 @@ struct EvaluateMasksArgs {
 
 void RunEvaluateMasks(const EvaluateMasksArgs& args) {
   const MaskEvaluationSummary s = EvaluateMasks(args.options, args.photos, args.masks);
-  std::printf("%-24s %7s %7s %7s %8s %8s\n", "photo", "IoU", "prec", "recall", "time(s)",
-              "mask(s)");
+  std::printf("%-24s %7s %7s %7s %8s %8s %8s\n", "photo", "IoU", "prec", "recall", "time(s)",
+              "mask(s)", "matte(s)");
   nlohmann::json rows = nlohmann::json::array();
   for (const MaskEvaluation& e : s.photos) {
     const std::string name = std::filesystem::path(e.photo_path).filename().string();
@@ -32,8 +32,11 @@ void RunEvaluateMasks(const EvaluateMasksArgs& args) {
                           {"height", e.height},
                           {"evaluated", e.evaluated}};
     if (e.evaluated) {
-      std::printf("%-24s %7.3f %7.3f %7.3f %8.2f %8.2f\n", name.c_str(), e.metrics.iou,
-                  e.metrics.precision, e.metrics.recall, e.seconds, e.mask_seconds);
+      std::printf("%-24s %7.3f %7.3f %7.3f %8.2f %8.2f %8.3f\n", name.c_str(), e.metrics.iou,
+                  e.metrics.precision, e.metrics.recall, e.seconds, e.mask_seconds,
+                  e.matte_seconds);
+      for (const std::string& warning : e.warnings)
+        std::printf("%-24s   warning: %s\n", "", warning.c_str());
       row.update({{"iou", e.metrics.iou},
                   {"precision", e.metrics.precision},
                   {"recall", e.metrics.recall},
@@ -41,6 +44,8 @@ void RunEvaluateMasks(const EvaluateMasksArgs& args) {
                   {"predicted_pixels", e.metrics.predicted_pixels},
                   {"seconds", e.seconds},
                   {"mask_seconds", e.mask_seconds},
+                  {"matte_seconds", e.matte_seconds},
+                  {"warnings", e.warnings},
                   {"face_count", e.face_count}});
     } else {
       std::printf("%-24s not evaluated: %s\n", name.c_str(), e.error.c_str());
@@ -95,6 +100,8 @@ void AddEvaluateMasksCommand(CLI::App& app) {
                   "Face detector up-sampling steps, 0..2 (each finds faces half as large)")
       ->default_val(FaceOptions{}.upsample);
   cmd->add_option("--json", args->json_path, "Also write the results as JSON to this file");
+  cmd->add_option("--overlays", args->options.overlay_dir,
+                  "Also write DIR/NAME.png per photo: agreed hair green, extra red, missed blue");
   cmd->callback([args]() { RunEvaluateMasks(*args); });
 }
 

@@ -31,6 +31,7 @@ void RunPhoto(const PhotoArgs& args) {
   const int s = r.aligned.width;
   WriteAlignedMaskPng(dir + "mask.png", r.mask, s);
   WritePng(dir + "overlay.png", PhotoOverlay(r));
+  if (!r.person.pixels.empty()) WritePng(dir + "person.png", r.person);
   if (!r.mask_seeds.labels.empty()) {
     // GrabCut seeds: black = background, white = hair, dark / light grey = probable ones.
     static const float kGrey[4] = {0.0f, 1.0f, 0.33f, 0.67f};
@@ -53,13 +54,15 @@ void RunPhoto(const PhotoArgs& args) {
                        : "automatic";
   std::printf("hair mask: %.1f %% of the %dx%d image (%s)\n", 100.0 * hair / r.mask.size(), s, s,
               source.c_str());
+  for (const std::string& warning : r.warnings) std::printf("warning: %s\n", warning.c_str());
   double total = 0;
   for (const auto& [stage, seconds] : r.timings) {
     std::printf("  %-10s %7.3f s\n", stage.c_str(), seconds);
     total += seconds;
   }
-  std::printf("  %-10s %7.3f s\nwrote %saligned.png, mask.png, overlay.png, seeds.png, x.npy\n",
-              "total", total, dir.c_str());
+  std::printf(
+      "  %-10s %7.3f s\nwrote %saligned.png, mask.png, person.png, overlay.png, seeds.png, x.npy\n",
+      "total", total, dir.c_str());
 }
 
 }  // namespace
@@ -69,8 +72,8 @@ void AddPhotoCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "photo",
       "Photo -> network input X: face landmarks, alignment to the bust, hair mask, orientation "
-      "maps. Writes DIR/aligned.png (model-space S x S), mask.png, overlay.png (directions over "
-      "the hair; green = detected landmarks, red = bust landmarks), seeds.png (automatic mask's "
+      "maps. Writes DIR/aligned.png (model-space S x S), mask.png, person.png (person matte), "
+      "overlay.png (directions over the hair; green = detected landmarks, red = bust landmarks), seeds.png (automatic mask's "
       "GrabCut seeds: black background, white hair, greys probable) and x.npy [4,S,S] float32");
   cmd->add_option("photo", args->photo, "Portrait photo (JPEG, PNG, ...)")->required();
   cmd->add_option("-o,--output", args->output, "Output folder")->required();

@@ -20,6 +20,7 @@ include(GNUInstallDirs)
 if(TARGET hairgan_net)
   target_sources(hairgan_photo PRIVATE person_matte.cc)
   target_link_libraries(hairgan_photo PUBLIC hairgan_net)
+  target_compile_definitions(hairgan_photo PRIVATE HAIRGAN_HAS_PERSON_MATTE=1)
   set_source_files_properties(person_matte.cc PROPERTIES COMPILE_DEFINITIONS
     "HAIRGAN_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\";HAIRGAN_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}\"")
 endif()

@@ -135,10 +135,33 @@ MaskEvaluation EvaluateMask(const EvaluateMasksOptions& options, const std::stri
   }
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& [stage, seconds] : r->timings)
-    if (stage == "mask") e.mask_seconds = seconds;
+    if (stage == "mask")
+      e.mask_seconds = seconds;
+    else if (stage == "matte")
+      e.matte_seconds = seconds;
   e.face_count = r->face.face_count;
   const int s = r->aligned.width;
-  e.metrics = CompareMasks(reference, MaskToPhoto(r->mask, s, r->alignment, e.width, e.height));
+  const std::vector<uint8_t> predicted = MaskToPhoto(r->mask, s, r->alignment, e.width, e.height);
+  e.metrics = CompareMasks(reference, predicted);
+  e.warnings = r->warnings;
+  if (!options.overlay_dir.empty()) {
+    fs::create_directories(options.overlay_dir);
+    Image out(e.width, e.height, 3);
+    for (int v = 0; v < e.height; ++v)
+      for (int u = 0; u < e.width; ++u) {
+        const size_t i = static_cast<size_t>(v) * e.width + u;
+        // Index (reference ? 1 : 0) + (predicted ? 2 : 0): none, missed, extra, agreed.
+        const float tint[4][3] = {{0, 0, 0}, {0.1f, 0.2f, 1}, {1, 0.1f, 0.1f}, {0, 0.9f, 0}};
+        const int code = (reference[i] ? 1 : 0) + (predicted[i] ? 2 : 0);
+        for (int c = 0; c < 3; ++c) {
+          const float p = photo.at(u, v, std::min(c, photo.channels - 1));
+          out.at(u, v, c) = code == 0 ? 0.7f * p : 0.45f * p + 0.55f * tint[code][c];
+        }
+      }
+    WritePng(
+        (fs::path(options.overlay_dir) / (fs::path(photo_path).stem().string() + ".png")).string(),
+        out);
+  }
   e.evaluated = true;
   return e;
 }

@@ -24,6 +24,9 @@ struct EvaluateMasksOptions {
   // The chain that makes the mask (preset = S, face, alignment, mask options). mask_path must be
   // empty and landmarks empty: the automatic mask of the detected face is what is measured.
   PhotoOptions photo;
+  // When set, EvaluateMask writes OVERLAY_DIR/NAME.png: the photo with the agreed hair tinted
+  // green, the predicted-only hair red and the missed hair blue (a folder it creates).
+  std::string overlay_dir;
 
   void Check() const;  // throws InvalidArgument naming the field
 };
@@ -39,6 +42,8 @@ struct MaskEvaluation {
   double seconds = 0;       // PhotoToMaps, the whole photo chain (the face model loaded already)
   double mask_seconds = 0;  // its "mask" stage alone
   int face_count = 0;       // faces the detector found
+  std::vector<std::string> warnings;  // PhotoResult::warnings (doubts about the mask)
+  double matte_seconds = 0;           // its "matte" stage alone (the person matte)
 };
 
 struct MaskEvaluationSummary {

@@ -9,10 +9,14 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/eval/reference_mask.h"
 #include "hairgan/io/png.h"
+#include "hairgan/photo/face.h"
+#include "hairgan/photo/read_photo.h"
 
 namespace hairgan {
 namespace {
@@ -187,40 +191,92 @@ TEST_F(EvaluateMasksDir, ErrorsNameTheFolderOrFile) {
 }
 
 // The development set (tests/data/hair_masks/README.md) from the Debian packages that setup
-// installs, at the cpu preset the commands use: today's automatic mask must keep its measured IoU
-// (bands a little below the measurement, "before" numbers of docs/photo.md). A better mask raises
-// these bounds.
-TEST(DevelopmentSet, TodaysMaskWithinBands) {
-  // Lower bound on the IoU per photo; a negative entry: the photo is refused today (no usable
-  // face).
+// installs, at the cpu preset the commands use: the automatic mask (person matte + GrabCut,
+// hair_mask.h) must keep its measured IoU (bands a little below the measurement of docs/photo.md;
+// a better mask raises them), and the doubtful ones must say so: grace_hopper's cap is taken as
+// hair (a headwear warning), facereg's collage gives too little hair for its face; astronaut has no
+// warning.
+TEST(DevelopmentSet, MaskWithinBands) {
+  // Lower bound on the IoU per photo.
   const std::map<std::string, double> bands = {
-      {"astronaut", 0.89},   {"grace_hopper", 0.0}, {"face_swapped", 0.13}, {"227943776_1", 0.18},
-      {"230501201_1", 0.13}, {"ab", 0.49},          {"ab-1", 0.14},         {"facereg", -1},
+      {"astronaut", 0.91},   {"grace_hopper", 0.0}, {"face_swapped", 0.80}, {"227943776_1", 0.81},
+      {"230501201_1", 0.87}, {"ab", 0.75},          {"ab-1", 0.67},         {"facereg", 0.09},
   };
   EvaluateMasksOptions options;
   options.photo.preset = "cpu";
   const Bust bust = Bust::Procedural();
   std::vector<MaskEvaluation> rows;
+  std::map<std::string, std::string> warnings;
   for (const auto& [stem, band] : bands) {
     const std::string reference_path = kMasks + "/" + stem + ".json";
     const ReferenceMask reference = ReadReferenceMask(reference_path);
     ASSERT_TRUE(fs::exists(reference.path)) << reference.path << " is missing: install "
                                             << reference.package << " (bash scripts/setup.sh)";
     const MaskEvaluation e = EvaluateMask(options, reference.path, reference_path, bust);
-    if (band < 0) {
-      EXPECT_FALSE(e.evaluated) << stem << ": IoU " << e.metrics.iou;
-      continue;
-    }
     ASSERT_TRUE(e.evaluated) << stem << ": " << e.error;
     EXPECT_GE(e.metrics.iou, band) << stem;
-    std::printf("%-14s IoU %.3f precision %.3f recall %.3f  %.2f s (mask %.2f s)\n", stem.c_str(),
-                e.metrics.iou, e.metrics.precision, e.metrics.recall, e.seconds, e.mask_seconds);
+    for (const std::string& w : e.warnings) warnings[stem] += w + "\n";
+    std::printf("%-14s IoU %.3f precision %.3f recall %.3f  %.2f s (mask %.2f s, matte %.3f s)\n",
+                stem.c_str(), e.metrics.iou, e.metrics.precision, e.metrics.recall, e.seconds,
+                e.mask_seconds, e.matte_seconds);
     rows.push_back(e);
   }
   const MaskEvaluationSummary s = SummarizeMaskEvaluations(rows);
   std::printf("mean IoU %.3f, min %.3f over %d photos\n", s.mean_iou, s.min_iou, s.evaluated);
-  EXPECT_EQ(s.evaluated, 7);
-  EXPECT_GE(s.mean_iou, 0.28);
+  EXPECT_EQ(s.evaluated, 8);
+  EXPECT_GE(s.mean_iou, 0.61);
+  EXPECT_NE(warnings["grace_hopper"].find("headwear suspected"), std::string::npos)
+      << warnings["grace_hopper"];
+  EXPECT_NE(warnings["facereg"].find("times the face's area, outside the usual"), std::string::npos)
+      << warnings["facereg"];
+  EXPECT_EQ(warnings["astronaut"], "");
+}
+
+// Small faces: facereg.jpg (200 × 200, a collage whose largest face dlib boxes at 63 px only on
+// the photo doubled) is found and its landmarks lie in its box; the astronaut shrunk until her
+// face is under 40 px is refused with the sizes; a face above the detector's own 80 px is found
+// as before.
+TEST(DetectFace, SmallFacesDownTo40Pixels) {
+  const ReferenceMask reference = ReadReferenceMask(kMasks + "/facereg.json");
+  ASSERT_TRUE(fs::exists(reference.path)) << "install " << reference.package;
+  const FaceDetection face = DetectFace({}, ReadPhoto(reference.path), reference.path);
+  EXPECT_GE(face.box.Width(), 40);
+  EXPECT_LT(face.box.Width(), 80);
+  EXPECT_GT(face.box.left, 100);  // the top-right portrait
+  EXPECT_LT(face.box.bottom, 100);
+  for (const Eigen::Vector2d& p : face.landmarks) {
+    EXPECT_GT(p.x(), face.box.left - 10);
+    EXPECT_LT(p.x(), face.box.right + 10);
+    EXPECT_GT(p.y(), face.box.top - 20);
+    EXPECT_LT(p.y(), face.box.bottom + 10);
+  }
+  const std::string tiny =
+      (fs::path(::testing::TempDir()) / ("hairgan_small_face_" + std::to_string(getpid()) + ".png"))
+          .string();
+  cv::Mat photo = cv::imread(kAstronaut), small;
+  for (const int side : {300, 180}) {
+    cv::resize(photo, small, cv::Size(side, side), 0, 0, cv::INTER_AREA);
+    cv::imwrite(tiny, small);
+    std::string message;
+    try {
+      const FaceDetection f = DetectFace({}, ReadPhoto(tiny), tiny);
+      message = "found, " + std::to_string(f.box.Width()) + " px";
+    } catch (const InvalidArgument& e) {
+      message = std::string("InvalidArgument: ") + e.what();
+    } catch (const FaceNotFound& e) {
+      message = std::string("FaceNotFound: ") + e.what();
+    }
+    if (side == 300) {
+      EXPECT_EQ(message.rfind("found, ", 0), 0u) << message;  // 88 × 300 / 512 ≈ 52 px
+    } else {
+      // Found on the doubled photo (37 px) but under min_face_side: refused, with the sizes.
+      EXPECT_EQ(message.rfind("InvalidArgument: no face found in " + tiny + " large enough: ", 0),
+                0u)
+          << message;
+      EXPECT_NE(message.find("pixels wide, at least 40 needed"), std::string::npos) << message;
+    }
+  }
+  fs::remove(tiny);
 }
 
 }  // namespace

@@ -16,6 +16,11 @@
 namespace hairgan {
 namespace {
 
+// The smallest face (box width, pixels) that dlib's detector finds without up-sampling, and the
+// face width the landmarks are fitted at (at least).
+constexpr double kDetectorFaceSide = 80;
+constexpr double kLandmarkFaceSide = 80;
+
 struct DlibModels {
   std::mutex mutex;
   std::unique_ptr<dlib::frontal_face_detector> detector;
@@ -126,7 +131,21 @@ FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
   const int longer = std::max(photo.width, photo.height);
   const double scale = std::min(1.0, static_cast<double>(options.detection_max_side) / longer);
   const dlib::array2d<unsigned char> small = GreyImage(photo, scale);
-  const std::vector<dlib::rectangle> faces = Detect(small, options.upsample);
+  std::vector<dlib::rectangle> faces = Detect(small, options.upsample);
+  // Small faces: while none is found or the largest is under the size the detector finds
+  // without up-sampling, detect again on the photo doubled (up to 2 steps in all), as long as a
+  // doubling still reaches faces that min_face_side accepts.
+  auto largest_width = [&](const std::vector<dlib::rectangle>& found) {
+    double widest = 0;
+    for (const dlib::rectangle& r : found) widest = std::max(widest, (r.width() + 1.0) / scale);
+    return widest;
+  };
+  for (int up = options.upsample;
+       up < 2 && kDetectorFaceSide / std::pow(2.0, up) / scale > options.min_face_side &&
+       largest_width(faces) < kDetectorFaceSide / scale;) {
+    std::vector<dlib::rectangle> more = Detect(small, ++up);
+    if (!more.empty()) faces = std::move(more);
+  }
   if (faces.empty()) throw FaceNotFound("no face found in " + name);
   const dlib::rectangle* largest = &faces[0];
   for (const dlib::rectangle& r : faces)
@@ -138,19 +157,32 @@ FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
   out.box = {largest->left() * inv, largest->top() * inv, (largest->right() + 1) * inv,
              (largest->bottom() + 1) * inv};
   if (out.box.Width() < options.min_face_side)
-    throw FaceNotFound("no face found in " + name + " large enough: the largest face is " +
-                       std::to_string(std::lround(out.box.Width())) + " pixels wide, at least " +
-                       std::to_string(options.min_face_side) + " needed");
-  // Landmarks on the full-resolution photo.
+    throw InvalidArgument("no face found in " + name + " large enough: the largest face is " +
+                          std::to_string(std::lround(out.box.Width())) + " pixels wide, at least " +
+                          std::to_string(options.min_face_side) + " needed");
+  // Landmarks on the full-resolution photo, up-sampled (bilinear) so that the face is at least
+  // kLandmarkFaceSide pixels wide: the shape predictor's integer positions are too coarse on a
+  // small face.
+  const double zoom =
+      std::max(1.0, std::pow(2.0, std::ceil(std::log2(kLandmarkFaceSide / out.box.Width()))));
   dlib::array2d<unsigned char> full_resolution;
-  if (scale != 1.0) full_resolution = GreyImage(photo, 1.0);
-  const dlib::array2d<unsigned char>& full = scale == 1.0 ? small : full_resolution;
-  const dlib::rectangle box(std::lround(out.box.left), std::lround(out.box.top),
-                            std::lround(out.box.right) - 1, std::lround(out.box.bottom) - 1);
+  if (scale != 1.0 || zoom != 1.0) full_resolution = GreyImage(photo, 1.0);
+  if (zoom != 1.0) {
+    dlib::array2d<unsigned char> zoomed(std::lround(photo.height * zoom),
+                                        std::lround(photo.width * zoom));
+    dlib::resize_image(full_resolution, zoomed);  // bilinear
+    dlib::swap(full_resolution, zoomed);
+  }
+  const dlib::array2d<unsigned char>& full =
+      (scale == 1.0 && zoom == 1.0) ? small : full_resolution;
+  const dlib::rectangle box(std::lround(out.box.left * zoom), std::lround(out.box.top * zoom),
+                            std::lround(out.box.right * zoom) - 1,
+                            std::lround(out.box.bottom * zoom) - 1);
   const dlib::full_object_detection shape = (*predictor)(full, box);
   out.landmarks.resize(landmarks68::kCount);
   for (int i = 0; i < landmarks68::kCount; ++i)
-    out.landmarks[i] = Eigen::Vector2d(shape.part(i).x() + 0.5, shape.part(i).y() + 0.5);
+    out.landmarks[i] =
+        Eigen::Vector2d((shape.part(i).x() + 0.5) / zoom, (shape.part(i).y() + 0.5) / zoom);
   return out;
 }
 

@@ -38,10 +38,13 @@ struct FaceOptions {
   int upsample = 0;
   // A photo whose width or height is under this is refused (InvalidArgument); pixels, ≥ 32.
   int min_image_side = 128;
-  // The largest face's box must be at least this wide (photo pixels), else FaceNotFound; ≥ 16.
-  // (Below that the landmarks are too coarse for the alignment and the hair too coarse for the
-  // Gabor filters.)
-  int min_face_side = 80;
+  // The largest face's box must be at least this wide (photo pixels), else InvalidArgument with
+  // its size; ≥ 16. (Below that the landmarks are too coarse for the alignment and the hair too
+  // coarse for the Gabor filters.) Faces under the detector's 80 px are found by detecting again
+  // on the photo doubled (beyond `upsample`, up to 2 doublings in all, while a doubling reaches
+  // faces of min_face_side), and their landmarks are fitted on the photo up-sampled (bilinear,
+  // by a power of 2) until the face is ≥ 80 px wide.
+  int min_face_side = 40;
 
   void Check() const;  // throws InvalidArgument naming the field
 };
@@ -60,8 +63,9 @@ struct FaceDetection {
 
 // Detects faces in `photo` (RGB, core Image) and fits the landmarks of the largest. Throws
 // InvalidArgument when the photo is smaller than min_image_side (message with both sizes),
-// FaceNotFound "no face found in PHOTO" (PHOTO = photo_name_for_errors) when there is none, or when
-// the largest is under min_face_side (message with its size), IoError / FormatError naming the
+// FaceNotFound "no face found in PHOTO" (PHOTO = photo_name_for_errors) when there is none,
+// InvalidArgument "no face found in PHOTO large enough: the largest face is N pixels wide, at
+// least M needed" when the largest is under min_face_side, IoError / FormatError naming the
 // predictor file when it is missing or malformed.
 FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
                          const std::string& photo_name_for_errors);

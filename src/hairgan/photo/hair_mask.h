@@ -21,7 +21,8 @@
 // `max_hole_fraction` of the hair area are filled, the face stays excluded, and the mask is brought
 // back to full size through a smoothed up-sampling (bilinear of the blurred low-resolution mask,
 // threshold ½). Fails (the mask is then wrong, not an error) on bald heads (the crown seed is not
-// hair), hair of the background's colour, and headwear; `mask_path` (PhotoOptions, photo/user_mask.h) overrides it.
+// hair), hair of the background's colour, and headwear; `mask_path` (PhotoOptions,
+// photo/user_mask.h) overrides it.
 #pragma once
 
 #include <Eigen/Core>
@@ -48,8 +49,24 @@ struct HairMaskOptions {
   // texture_ratio × its median over the crown seed are dropped; 0 = off. [0, 1).
   double texture_ratio = 0.4;
   double texture_radius_m = 0.01;  // m, > 0
-  double face_margin_m =
-      0.03;  // m, ≥ 0  // holes filled up to this fraction of the hair area, [0, 1]
+  double face_margin_m = 0.03;     // m, ≥ 0
+  // With a person matte (EstimateHairMask's `person`):
+  double person_threshold = 0.5;  // person = matte ≥ this, (0, 1)
+  // Skin: within this Mahalanobis distance of the cheeks' and nose's L*a*b* Gaussian, ≥ 0.
+  double skin_distance = 3.0;
+  double colour_variance_floor = 4.0;  // added to the colour models' variances, ≥ 0
+  // The forehead strip (this far above the inner brows, m > 0) joins the skin samples when its
+  // mean colour is within forehead_delta_e (ΔE) of the cheeks'.
+  double forehead_strip_m = 0.02, forehead_delta_e = 15.0;
+  double skin_reach_m = 0.08;  // m, skin this close to the face is not hair, ≥ 0
+  bool side_seeds = false;     // non-skin person pixels beside the face are definite hair
+  double neck_fraction = 0.6;  // below the chin, |across| < this × half the jaw is neck, [0, 1]
+  // Doubt warnings: more hair pixels than this × work_size on the image / photo edge; the crown's
+  // mean colour farther than this (ΔE, CIE76) from the hair beside the face; a hair area outside
+  // [min, max] × the face hull's.
+  double border_warning_fraction = 0.1;
+  double headwear_delta_e = 45.0;
+  double min_hair_to_face = 0.25, max_hair_to_face = 4.0;
 
   void Check() const;  // throws InvalidArgument naming the field
 };
@@ -70,6 +87,8 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
                                       const std::vector<Eigen::Vector2d>& aligned_landmarks,
                                       const std::vector<float>& bust_depth,
                                       const std::vector<uint8_t>& coverage = {},
-                                      HairMaskSeeds* seeds = nullptr);
+                                      HairMaskSeeds* seeds = nullptr,
+                                      const std::vector<float>& person = {},
+                                      std::vector<std::string>* warnings = nullptr);
 
 }  // namespace hairgan

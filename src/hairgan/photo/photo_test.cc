@@ -278,7 +278,7 @@ TEST(PhotoToMaps, AstronautAlignedOntoTheBust) {
   EXPECT_FALSE(r.alignment.clamped);
   EXPECT_LT(std::abs(r.alignment.pose.angle_y_deg), 30);
   // Timings of all stages are reported.
-  ASSERT_EQ(r.timings.size(), 11u);
+  ASSERT_EQ(r.timings.size(), 12u);
   EXPECT_EQ(r.timings.front().first, "read");
   EXPECT_EQ(r.timings.back().first, "encode");
 }

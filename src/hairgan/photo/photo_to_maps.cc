@@ -27,6 +27,14 @@ class StageTimer {
 
 }  // namespace
 
+bool PersonMatteBuilt() {
+#ifdef HAIRGAN_HAS_PERSON_MATTE
+  return true;
+#else
+  return false;
+#endif
+}
+
 void PhotoOptions::Check() const {
   GetPreset(preset);
   CheckArgument(landmarks.empty() || landmarks.size() == 68,
@@ -35,6 +43,9 @@ void PhotoOptions::Check() const {
   face.Check();
   align.Check();
   mask.Check();
+#ifdef HAIRGAN_HAS_PERSON_MATTE
+  matte.Check();
+#endif
   orient.Check();
   diffuse.Check();
   prior.Check();
@@ -51,9 +62,21 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   r.photo_width = photo.width;
   r.photo_height = photo.height;
   timer.Done("read");
+  const bool use_matte = options.mask_path.empty() && options.person_matte && PersonMatteBuilt();
+  if (options.mask_path.empty() && options.person_matte && !PersonMatteBuilt())
+    r.warnings.push_back(
+        "this build has no person matte (built without libtorch): the hair mask comes from the "
+        "landmarks and GrabCut alone and may take background as hair; check mask.png");
+#ifdef HAIRGAN_HAS_PERSON_MATTE
+  if (use_matte) LoadPersonMatteModel(options.matte);
+#endif
   if (options.landmarks.empty()) {
     LoadFaceModels(options.face);
     timer.Done("models");
+  } else if (use_matte) {
+    timer.Done("models");
+  }
+  if (options.landmarks.empty()) {
     r.face = DetectFace(options.face, photo, photo_path);
     timer.Done("detect");
   } else {
@@ -66,6 +89,13 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   timer.Done("align");
   r.aligned = WarpToModelSpace(photo, r.alignment, s, &r.coverage);
   timer.Done("warp");
+#ifdef HAIRGAN_HAS_PERSON_MATTE
+  if (use_matte) {
+    const PersonMatte matte = ComputePersonMatte(options.matte, photo);
+    r.person = WarpToModelSpace(matte.probability, r.alignment, s);
+  }
+#endif
+  timer.Done("matte");
   r.posed_bust = PoseBust(r.alignment.pose, bust);
   r.bust_depth = BustDepthMap(r.posed_bust, s);
   timer.Done("depth");
@@ -79,7 +109,7 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
     r.mask_from_file = true;
   } else {
     r.mask = EstimateHairMask(options.mask, r.aligned, r.aligned_landmarks, r.bust_depth,
-                              r.coverage, &r.mask_seeds);
+                              r.coverage, &r.mask_seeds, r.person.pixels, &r.warnings);
   }
   timer.Done("mask");
   const OrientationField field = EstimateOrientation(options.orient, r.aligned, r.mask);

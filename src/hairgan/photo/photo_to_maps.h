@@ -5,7 +5,8 @@
 //   landmarks ──AlignToBust──► s, t (for the image) and the head rotation r (for the bust)
 //   photo ──WarpToModelSpace(s, t)──► aligned S × S image (the model-space camera of the box)
 //   bust ──PoseBust(r) (dataset/pose.h: rotation about the box centre)──► posed bust ──► depth map
-//   aligned image ──EstimateHairMask (GrabCut seeded from landmarks + bust) or mask_path──► mask
+//   photo ──ComputePersonMatte (MediaPipe selfie model)──WarpToModelSpace──► person matte
+//   aligned image, person matte ──EstimateHairMask (hair_mask.h) or mask_path──► mask
 //   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──
 //     EncodeMaps(depth)──► X [4, S, S]
 // The orientation chain and its options are those of the training pairs (dataset/pairs.cc), so
@@ -26,6 +27,7 @@
 #include "hairgan/photo/face.h"
 #include "hairgan/photo/growth_prior.h"
 #include "hairgan/photo/hair_mask.h"
+#include "hairgan/photo/person_matte.h"
 #include "hairgan/photo/user_mask.h"
 
 namespace hairgan {
@@ -35,6 +37,11 @@ struct PhotoOptions {
   FaceOptions face;
   AlignOptions align;
   HairMaskOptions mask;
+  // The automatic mask is bounded by the learned person matte (person_matte.h) when the build has
+  // it (PersonMatteBuilt()) and this is true; else the mask is the landmark + bust GrabCut alone
+  // (hair_mask.h), with a warning saying so when the build lacks the matte.
+  bool person_matte = true;
+  PersonMatteOptions matte;
   // A user hair mask PNG (> 127 = hair) replacing the automatic one; "" = automatic.
   std::string mask_path;
   // Its space (photo/user_mask.h): the photo's pixels (warped like the photo) or the aligned
@@ -60,6 +67,12 @@ struct PhotoResult {
   bool mask_from_file = false;    // mask_path was used
   MaskSpace mask_space = MaskSpace::kAuto;  // the space it was read in (kAuto when not from file)
   HairMaskSeeds mask_seeds;       // GrabCut seeds (empty when mask_from_file)
+  // S × S, 1 channel: the person matte warped like the photo (0 outside it); empty when not
+  // computed (mask_from_file, person_matte false, or a build without it).
+  Image person;
+  // Doubts about the automatic mask (hair touching the edge, headwear suspected, an unusual hair
+  // area, no person matte), for the user: printed and written to report.json; not errors.
+  std::vector<std::string> warnings;
   Maps x;                         // [4, S, S], DESIGN.md §3
   FaceDetection face;             // in photo pixels
   std::vector<Eigen::Vector2d> aligned_landmarks;  // the 68 landmarks in model-image pixels at S
@@ -68,11 +81,15 @@ struct PhotoResult {
   std::vector<float> bust_depth;  // S·S depth map of the posed bust (= X channel 3)
   DirectionField directions;      // directed, diffused (what X channels 0–2 encode)
   int photo_width = 0, photo_height = 0;
-  // Seconds per stage, in pipeline order: read, models (the one-off dlib model load, 0 once
-  // cached in the process), detect, align, warp, depth, mask, orient,
+  // Seconds per stage, in pipeline order: read, models (the one-off dlib and person-matte model
+  // loads, 0 once cached in the process), detect, align, warp, matte (the person matte of the
+  // photo and its warp; 0 when not computed), depth, mask, orient,
   // prior (growth prior field), directions (ambiguity + diffusion), encode.
   std::vector<std::pair<std::string, double>> timings;
 };
+
+// Whether this build has the person matte (it needs libtorch's net layer).
+bool PersonMatteBuilt();
 
 // The chain of the header comment. `bust` is the unposed bust (Bust::Procedural() or an OBJ).
 // Errors: ReadPhoto's (IoError / FormatError naming the file), DetectFace's (FaceNotFound "no face

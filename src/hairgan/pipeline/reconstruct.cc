@@ -354,6 +354,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     }
     WritePng(path("aligned.png"), r.photo.aligned);
     WriteAlignedMaskPng(path("mask.png"), r.photo.mask, s);
+    if (!r.photo.person.pixels.empty()) WritePng(path("person.png"), r.photo.person);
     const Image orientation = DirectionColorView(r.photo.directions, r.photo.mask);
     WritePng(path("orientation.png"), orientation);
     WritePng(path("confidence.png"), MapChannel(r.photo.x, 2));
@@ -386,6 +387,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
       for (uint8_t m : r.photo.mask) n += m != 0;
       return double(n) / std::max<size_t>(1, r.photo.mask.size());
     }();
+    report["warnings"] = r.photo.warnings;
     report["strands"] = StatsJson(r.hair);
     report["metrics"] = {{"silhouette_iou", metrics.image.silhouette_iou},
                          {"silhouette_precision", metrics.image.precision},

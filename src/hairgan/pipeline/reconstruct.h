@@ -152,11 +152,14 @@ std::string BlenderCommand(const OutputOptions& options, const std::string& outp
 //   volume.npy [3, D, H, W] float32 (+ volume.vdb)     x.npy [4, S, S] uint8 (maps × 255)
 //   aligned.png   the photo warped into the S × S model-space image
 //   mask.png      the hair mask (white = hair), editable and usable as --mask
+//   person.png    the person matte that bounds the automatic mask (PhotoResult::person, white =
+//                 person), when it was computed
 //   orientation.png, confidence.png, depth.png         the maps X as pictures
 //   overlay.png   [aligned photo | PhotoOverlay: mask tinted, directions, detected (green) and bust
 //                 (red) landmarks]
 //   views.png     front, left, back and right renders of the result on the turned bust
-//   report.json   photo, model, face count, alignment, timings, metrics, strand statistics
+//   report.json   photo, model, face count, alignment, timings, metrics, strand statistics,
+//                 "warnings" (PhotoResult::warnings: doubts about the mask; [] when none)
 // Everything is written to a temporary sibling folder first and renamed into place only when
 // complete: on an error `output_dir` is left as it was and no temporary folder remains. Returns the
 // paths written (in `output_dir`).

@@ -147,7 +147,7 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
       WriteReconstruction(OutputOptions{}, r, m, out.string(), &timings);
   for (const char* name :
        {"hair.data", "hair.hair", "hair.usda", "hair.ply", "bust.obj", "volume.npy", "x.npy",
-        "aligned.png", "mask.png", "orientation.png", "confidence.png", "depth.png", "overlay.png",
+        "aligned.png", "mask.png", "person.png", "orientation.png", "confidence.png", "depth.png", "overlay.png",
         "views.png", "report.json"}) {
     EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
     EXPECT_GT(fs::file_size(out / name), 0u) << name;

@@ -63,7 +63,7 @@ endfunction()
 # Layers, bottom to top (docs/DESIGN.md §8); each builds when its folder has a CMakeLists.txt.
 # "vision" layers need OpenCV / dlib / OpenVDB; "torch" layers need libtorch. The rest need only
 # Eigen, libpng and header-only libraries, so the training-only build keeps them.
-set(HAIRGAN_LAYERS core io bust hairgen render orient dataset eval net train photo synth pipeline)
+set(HAIRGAN_LAYERS core io bust hairgen render viewer orient dataset eval net train photo synth pipeline)
 set(HAIRGAN_VISION_LAYERS orient photo pipeline)
 set(HAIRGAN_TORCH_LAYERS net train)
 foreach(layer ${HAIRGAN_LAYERS})

@@ -24,6 +24,8 @@ packages=(
   blender
   # the development set of real portraits (tests/data/hair_masks/README.md)
   python-matplotlib-data opencv-doc
+  # Chromium: tests/viewer_browser.sh checks the viewer page (hairgan view) in it, headless
+  chromium
 )
 # npm fetches the pinned npm packages below; Debian's npm when the machine has none.
 command -v npm >/dev/null || packages+=(npm)

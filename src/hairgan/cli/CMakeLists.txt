@@ -64,5 +64,17 @@ if(TARGET hairgan_hairgen AND TARGET hairgan_bust AND TARGET hairgan_render)
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.BlenderImport PROPERTIES TIMEOUT 120)
 endif()
+
+# The viewer page (hairgan view) in Debian's headless Chromium (tests/viewer_browser.sh): no
+# console errors, the hair drawn where RenderStrands draws it (IoU >= 0.9); 1- and 30k-strand pages.
+if(TARGET hairgan_viewer_check)
+  add_test(NAME cli.ViewerInChromium
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viewer_browser.sh silhouette
+                   $<TARGET_FILE:hairgan> $<TARGET_FILE:hairgan_viewer_check>)
+  add_test(NAME cli.ViewerLoadsInChromium
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viewer_browser.sh load
+                   $<TARGET_FILE:hairgan> $<TARGET_FILE:hairgan_viewer_check>)
+  set_tests_properties(cli.ViewerInChromium cli.ViewerLoadsInChromium PROPERTIES TIMEOUT 180)
+endif()
 hairgan_command(EVALUATE_RECONSTRUCTION evaluate_reconstruction_command.cc pipeline)
 hairgan_command(EVALUATE_MASKS evaluate_masks_command.cc photo)

@@ -8,43 +8,12 @@ set -uo pipefail
 cd "${1:-.}"
 command -v clang-format >/dev/null || { echo "clang-format missing: run bash scripts/setup.sh"; exit 1; }
 to_format=(
-  src/hairgan/cli/dataset_command.cc
-  src/hairgan/cli/orient_command.cc
   src/hairgan/cli/photo_command.cc
-  src/hairgan/cli/strand_options.h
-  src/hairgan/cli/train_command.cc
-  src/hairgan/cli/version_command.cc
-  src/hairgan/core/file_util.cc
-  src/hairgan/core/model_space.cc
-  src/hairgan/core/model_space.h
-  src/hairgan/core/model_space_test.cc
-  src/hairgan/core/npy.cc
-  src/hairgan/core/npy_test.cc
-  src/hairgan/core/progress.cc
-  src/hairgan/core/random.h
-  src/hairgan/core/types.cc
-  src/hairgan/core/types.h
-  src/hairgan/dataset/dataset_builder.h
-  src/hairgan/dataset/pairs.cc
-  src/hairgan/dataset/pairs.h
-  src/hairgan/eval/volume_metrics_test.cc
-  src/hairgan/hairgen/generate_hairstyle.cc
-  src/hairgan/io/png_test.cc
   src/hairgan/photo/hair_mask.h
   src/hairgan/photo/photo_test.cc
   src/hairgan/photo/photo_to_maps.cc
   src/hairgan/photo/photo_to_maps.h
-  src/hairgan/synth/orientation_field.cc
-  src/hairgan/synth/orientation_field.h
   src/hairgan/synth/synthesize.h
-  src/hairgan/train/distributed.cc
-  src/hairgan/train/distributed.h
-  src/hairgan/train/distributed_worker.cc
-  src/hairgan/train/loader.cc
-  src/hairgan/train/loader.h
-  src/hairgan/train/losses.cc
-  src/hairgan/train/losses.h
-  src/hairgan/train/trainer.h
 )
 declare -A listed=()
 for f in "${to_format[@]}"; do listed["$f"]=1; done

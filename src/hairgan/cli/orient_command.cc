@@ -194,9 +194,10 @@ void AddOrientCommand(CLI::App& app) {
                   "What the next iteration filters: 'variance' (normalised V before the clamp) or "
                   "'confidence' (clamped C, the authors' choice)")
       ->capture_default_str();
-  cmd->add_flag("--quadrature", args->orient.quadrature,
-                "Phase-invariant Gabor energy sqrt(even^2 + odd^2) instead of max(0, even): no "
-                "stripes between strands; use with --iterations 1 (not what the shipped model saw)");
+  cmd->add_flag(
+      "--quadrature", args->orient.quadrature,
+      "Phase-invariant Gabor energy sqrt(even^2 + odd^2) instead of max(0, even): no "
+      "stripes between strands; use with --iterations 1 (not what the shipped model saw)");
   cmd->add_option("--mask-fill", args->orient.mask_fill_sigma,
                   "With --mask: replace the pixels outside it by the hair's local mean (Gaussian "
                   "of this sigma, pixels) so the hair's outline gives no response; 0 = off (not "

@@ -1,5 +1,7 @@
 #include "hairgan/core/file_util.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cctype>
@@ -8,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <unistd.h>
 
 #include "hairgan/core/errors.h"
 
@@ -36,8 +37,8 @@ std::vector<uint8_t> ReadFileBytes(const std::string& path) {
 
 void AtomicWrite(const std::string& path, const std::function<void(std::ostream&)>& write) {
   static std::atomic<int> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter.fetch_add(1));
+  const std::string tmp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -12,7 +12,8 @@ bool ModelBox::Contains(const Eigen::Vector3d& p) {
 }
 
 int Preset::Channels(int paper_channels) const {
-  const int c = static_cast<int>(std::lround(static_cast<double>(paper_channels) / channel_divisor));
+  const int c =
+      static_cast<int>(std::lround(static_cast<double>(paper_channels) / channel_divisor));
   return c < 1 ? 1 : c;
 }
 
@@ -46,7 +47,8 @@ VoxelGrid::VoxelGrid(int depth, int height, int width)
     : depth_(depth), height_(height), width_(width) {
   CheckArgument(depth > 0 && height > 0 && width > 0, "voxel grid sizes must be positive");
   CheckArgument(height == width, "voxel grid must be square in rows and columns (H == W)");
-  CheckArgument(depth * 4 == height * 3, "voxel grid depth must be 3/4 of its height (D:H = 96:128)");
+  CheckArgument(depth * 4 == height * 3,
+                "voxel grid depth must be 3/4 of its height (D:H = 96:128)");
   step_ = ModelBox::kPaperStep * ModelBox::kPaperRows / height;
 }
 

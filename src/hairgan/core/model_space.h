@@ -1,14 +1,16 @@
 // Model space, presets, voxel and camera conventions (DESIGN.md §2, §4).
 //
 // Frame: metres, right-handed, y up, +z towards the camera (the face looks along +z); the frame of
-// the USC-HairSalon database. The model-space box is fixed; presets only change how finely it is cut.
+// the USC-HairSalon database. The model-space box is fixed; presets only change how finely it is
+// cut.
 //
 // Voxel grid of a preset with D (depth) × H (rows) × W (columns) voxels of edge `voxel_size`:
 //   continuous voxel coordinates of a point p:
 //     col = (p.x − org.x) / step          in [0, W]
 //     row = H − (p.y − org.y) / step      in [0, H]   (row 0 is the top of the box)
 //     dep = D − (p.z − org.z) / step      in [0, D]   (depth 0 is the slice nearest the camera)
-//   voxel (d, h, w) covers [w, w+1) × [h, h+1) × [d, d+1) in those coordinates; its centre is at +0.5.
+//   voxel (d, h, w) covers [w, w+1) × [h, h+1) × [d, d+1) in those coordinates; its centre is at
+//   +0.5.
 //
 // Camera: orthographic, looking along −z, image plane = box front face. For an S×S image, pixel
 // (u, v) (u = column, v = row, row 0 at the top) covers
@@ -41,12 +43,12 @@ struct ModelBox {
 
 // One architecture, three sizes (DESIGN.md §4).
 struct Preset {
-  std::string name;      // "paper", "cpu" or "tiny"
-  int image_size = 0;    // S: the input maps are S × S
-  int depth = 0;         // D: volume slices along z (slice 0 nearest the camera)
-  int height = 0;        // H: volume rows (row 0 at the top)
-  int width = 0;         // W: volume columns
-  double voxel_size = 0; // voxel edge, m (= kPaperStep · 128 / H)
+  std::string name;         // "paper", "cpu" or "tiny"
+  int image_size = 0;       // S: the input maps are S × S
+  int depth = 0;            // D: volume slices along z (slice 0 nearest the camera)
+  int height = 0;           // H: volume rows (row 0 at the top)
+  int width = 0;            // W: volume columns
+  double voxel_size = 0;    // voxel edge, m (= kPaperStep · 128 / H)
   int channel_divisor = 1;  // network channel counts are the paper's divided by this (≥ 1 each)
 
   // A paper channel count scaled to this preset: max(1, round(c / channel_divisor)).

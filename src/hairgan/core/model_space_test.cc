@@ -96,7 +96,8 @@ TEST(ImageCamera, PixelsCoverTheBoxFront) {
   EXPECT_NEAR(p00.x(), -0.3700396 + 0.5 * cam.pixel_size(), 1e-12);
   EXPECT_NEAR(p00.y(), ModelBox::Max().y() - 0.5 * cam.pixel_size(), 1e-12);
   // The bottom-right corner of the box front maps to (S, S).
-  const Eigen::Vector2d uv = cam.PointToPixel(Eigen::Vector3d(ModelBox::Max().x(), ModelBox::Origin().y(), 0));
+  const Eigen::Vector2d uv =
+      cam.PointToPixel(Eigen::Vector3d(ModelBox::Max().x(), ModelBox::Origin().y(), 0));
   EXPECT_NEAR(uv.x(), 1024, 1e-9);
   EXPECT_NEAR(uv.y(), 1024, 1e-9);
   // 8 pixels per paper voxel.

@@ -18,9 +18,12 @@ size_t ElementSize(NpyType t) { return t == NpyType::kFloat32 ? 4 : 1; }
 
 const char* Descr(NpyType t) {
   switch (t) {
-    case NpyType::kFloat32: return "<f4";
-    case NpyType::kInt8: return "|i1";
-    case NpyType::kUint8: return "|u1";
+    case NpyType::kFloat32:
+      return "<f4";
+    case NpyType::kInt8:
+      return "|i1";
+    case NpyType::kUint8:
+      return "|u1";
   }
   return "";
 }
@@ -36,7 +39,8 @@ void WriteNpyBytes(const std::string& path, const std::vector<int64_t>& shape, N
   for (int64_t s : shape) CheckArgument(s >= 0, path + ": negative array dimension");
   std::ostringstream header;
   header << "{'descr': '" << Descr(type) << "', 'fortran_order': False, 'shape': (";
-  for (size_t i = 0; i < shape.size(); ++i) header << shape[i] << (shape.size() == 1 || i + 1 < shape.size() ? ", " : "");
+  for (size_t i = 0; i < shape.size(); ++i)
+    header << shape[i] << (shape.size() == 1 || i + 1 < shape.size() ? ", " : "");
   header << "), }";
   std::string h = header.str();
   // Total of magic (6) + version (2) + length (2) + header + '\n' is a multiple of 64.
@@ -74,7 +78,8 @@ std::string DictValue(const std::string& header, const std::string& key, const s
   }
   if (pos < header.size() && header[pos] == '\'') {
     end = header.find('\'', pos + 1);
-    if (end == std::string::npos) throw FormatError(name, offset, "npy header: unterminated string");
+    if (end == std::string::npos)
+      throw FormatError(name, offset, "npy header: unterminated string");
     return header.substr(pos + 1, end - pos - 1);
   }
   end = header.find_first_of(",}", pos);
@@ -89,7 +94,9 @@ std::vector<float> NpyArray::ToFloat(float integer_scale) const {
   const size_t n = static_cast<size_t>(ElementCount());
   std::vector<float> out(n);
   switch (type) {
-    case NpyType::kFloat32: std::memcpy(out.data(), bytes.data(), n * 4); break;
+    case NpyType::kFloat32:
+      std::memcpy(out.data(), bytes.data(), n * 4);
+      break;
     case NpyType::kInt8:
       for (size_t i = 0; i < n; ++i) out[i] = static_cast<int8_t>(bytes[i]) * integer_scale;
       break;
@@ -133,10 +140,14 @@ NpyArray ParseNpy(const std::vector<uint8_t>& b, const std::string& name) {
   const int64_t off = static_cast<int64_t>(header_start);
   NpyArray a;
   const std::string descr = DictValue(header, "descr", name, off);
-  if (descr == "<f4") a.type = NpyType::kFloat32;
-  else if (descr == "|i1" || descr == "<i1" || descr == "i1") a.type = NpyType::kInt8;
-  else if (descr == "|u1" || descr == "<u1" || descr == "u1") a.type = NpyType::kUint8;
-  else throw FormatError(name, off, "unsupported npy dtype '" + descr + "' (float32, int8, uint8)");
+  if (descr == "<f4")
+    a.type = NpyType::kFloat32;
+  else if (descr == "|i1" || descr == "<i1" || descr == "i1")
+    a.type = NpyType::kInt8;
+  else if (descr == "|u1" || descr == "<u1" || descr == "u1")
+    a.type = NpyType::kUint8;
+  else
+    throw FormatError(name, off, "unsupported npy dtype '" + descr + "' (float32, int8, uint8)");
   const std::string fortran = DictValue(header, "fortran_order", name, off);
   if (fortran.find("True") != std::string::npos) {
     throw FormatError(name, off, "Fortran-order npy arrays are not supported (save in C order)");
@@ -158,7 +169,8 @@ NpyArray ParseNpy(const std::vector<uint8_t>& b, const std::string& name) {
   if (expect != static_cast<long double>(b.size() - data_start)) {
     throw FormatError(name, static_cast<int64_t>(data_start),
                       "npy data size " + std::to_string(b.size() - data_start) +
-                          " bytes disagrees with its shape (" + std::to_string(static_cast<int64_t>(expect)) + " bytes expected)");
+                          " bytes disagrees with its shape (" +
+                          std::to_string(static_cast<int64_t>(expect)) + " bytes expected)");
   }
   a.bytes.assign(b.begin() + static_cast<std::ptrdiff_t>(data_start), b.end());
   return a;
@@ -182,16 +194,19 @@ void WriteVolumeNpy(const std::string& path, const Volume& v, bool int8) {
 Volume ReadVolumeNpy(const std::string& path) {
   const NpyArray a = ReadNpy(path);
   if (a.shape.size() != 4) {
-    throw FormatError(path, -1, "expected a volume of shape [C, D, H, W], got " +
-                                    std::to_string(a.shape.size()) + " dimensions");
+    throw FormatError(path, -1,
+                      "expected a volume of shape [C, D, H, W], got " +
+                          std::to_string(a.shape.size()) + " dimensions");
   }
-  if (a.type == NpyType::kUint8) throw FormatError(path, -1, "volume must be float32 or int8, not uint8");
+  if (a.type == NpyType::kUint8)
+    throw FormatError(path, -1, "volume must be float32 or int8, not uint8");
   Volume v(static_cast<int>(a.shape[0]), static_cast<int>(a.shape[1]), static_cast<int>(a.shape[2]),
            static_cast<int>(a.shape[3]));
   v.data = a.ToFloat(1.0f / 127.0f);
   for (size_t i = 0; i < v.data.size(); ++i) {
     if (!std::isfinite(v.data[i])) {
-      throw FormatError(path, -1, "volume holds a non-finite value at element " + std::to_string(i));
+      throw FormatError(path, -1,
+                        "volume holds a non-finite value at element " + std::to_string(i));
     }
   }
   return v;

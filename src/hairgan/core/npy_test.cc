@@ -69,9 +69,7 @@ TEST(Npy, VolumeInt8Quantisation) {
 
 TEST(Npy, MalformedFilesAreRefusedWithFileAndOffset) {
   const std::string path = TempPath("bad.npy");
-  auto write_bytes = [&](const std::string& s) {
-    std::ofstream(path, std::ios::binary) << s;
-  };
+  auto write_bytes = [&](const std::string& s) { std::ofstream(path, std::ios::binary) << s; };
   write_bytes("not an npy file at all");
   try {
     ReadNpy(path);
@@ -107,14 +105,17 @@ TEST(ReadFileBytes, AFolderIsAnIoErrorNamingIt) {
 TEST(AtomicWrite, FailedWriteLeavesNothing) {
   const std::string path = TempPath("atomic.bin");
   std::remove(path.c_str());
-  EXPECT_THROW(AtomicWrite(path, [](std::ostream& out) {
-                 out << "partial";
-                 throw IoError("simulated failure");
-               }),
+  EXPECT_THROW(AtomicWrite(path,
+                           [](std::ostream& out) {
+                             out << "partial";
+                             throw IoError("simulated failure");
+                           }),
                IoError);
   EXPECT_FALSE(std::filesystem::exists(path));
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
-    EXPECT_EQ(e.path().filename().string().rfind("hairgan_npy_test_atomic.bin.tmp", 0), std::string::npos);
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
+    EXPECT_EQ(e.path().filename().string().rfind("hairgan_npy_test_atomic.bin.tmp", 0),
+              std::string::npos);
   }
 }
 

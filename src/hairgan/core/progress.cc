@@ -1,7 +1,8 @@
 #include "hairgan/core/progress.h"
 
-#include <cmath>
 #include <unistd.h>
+
+#include <cmath>
 
 namespace hairgan {
 

@@ -18,15 +18,16 @@ class Rng {
   static Rng ForTask(uint64_t seed, uint64_t task);
 
   uint64_t NextU64();
-  double Uniform();                          // [0, 1)
-  double Uniform(double lo, double hi);      // [lo, hi)
-  int UniformInt(int n);                     // [0, n), n ≥ 1
-  double Normal();                           // N(0, 1), Box–Muller
+  double Uniform();                      // [0, 1)
+  double Uniform(double lo, double hi);  // [lo, hi)
+  int UniformInt(int n);                 // [0, n), n ≥ 1
+  double Normal();                       // N(0, 1), Box–Muller
   double Normal(double mean, double stddev);
   bool Bernoulli(double p);
-  Eigen::Vector3d UnitVector();              // uniform on the sphere
+  Eigen::Vector3d UnitVector();  // uniform on the sphere
 
-  // The full generator state (for checkpoints): 4 state words, the cached Normal spare and its flag.
+  // The full generator state (for checkpoints): 4 state words, the cached Normal spare and its
+  // flag.
   std::array<uint64_t, 6> State() const;
   void SetState(const std::array<uint64_t, 6>& state);
 

@@ -16,7 +16,8 @@ int64_t HairModel::NonEmptyStrandCount() const {
 
 double StrandLength(const Strand& strand) {
   double length = 0;
-  for (size_t i = 1; i < strand.size(); ++i) length += (strand[i] - strand[i - 1]).cast<double>().norm();
+  for (size_t i = 1; i < strand.size(); ++i)
+    length += (strand[i] - strand[i - 1]).cast<double>().norm();
   return length;
 }
 

@@ -33,8 +33,12 @@ struct Volume {
   std::vector<float> data;
 
   Volume() = default;
-  Volume(int c, int d, int h, int w) : channels(c), depth(d), height(h), width(w),
-      data(static_cast<size_t>(c) * d * h * w, 0.0f) {}
+  Volume(int c, int d, int h, int w)
+      : channels(c),
+        depth(d),
+        height(h),
+        width(w),
+        data(static_cast<size_t>(c) * d * h * w, 0.0f) {}
   int64_t VoxelCount() const { return int64_t{depth} * height * width; }
   size_t Index(int c, int d, int h, int w) const {
     return ((static_cast<size_t>(c) * depth + d) * height + h) * width + w;
@@ -57,7 +61,9 @@ struct Image {
   Image() = default;
   Image(int w, int h, int c, float fill = 0.0f)
       : width(w), height(h), channels(c), pixels(static_cast<size_t>(w) * h * c, fill) {}
-  float& at(int u, int v, int c = 0) { return pixels[(static_cast<size_t>(v) * width + u) * channels + c]; }
+  float& at(int u, int v, int c = 0) {
+    return pixels[(static_cast<size_t>(v) * width + u) * channels + c];
+  }
   float at(int u, int v, int c = 0) const {
     return pixels[(static_cast<size_t>(v) * width + u) * channels + c];
   }
@@ -71,8 +77,8 @@ struct Maps {
   std::vector<float> data;
 
   Maps() = default;
-  Maps(int c, int h, int w) : channels(c), height(h), width(w),
-      data(static_cast<size_t>(c) * h * w, 0.0f) {}
+  Maps(int c, int h, int w)
+      : channels(c), height(h), width(w), data(static_cast<size_t>(c) * h * w, 0.0f) {}
   float& at(int c, int v, int u) { return data[(static_cast<size_t>(c) * height + v) * width + u]; }
   float at(int c, int v, int u) const {
     return data[(static_cast<size_t>(c) * height + v) * width + u];

@@ -26,18 +26,18 @@ struct DatasetOptions {
   uint64_t seed = 1;
   int shard_index = 0, shard_count = 1;  // this run makes samples k with k mod count = index
   double val_fraction = 0.1, test_fraction = 0.1;  // share of hairstyles per split
-  int previews = 0;            // write previews/<id>.png for the first N samples of this run
-  int max_hairstyles = 0;      // use at most this many hairstyles (0 = all)
-  PoseOptions pose;            // rotation ranges (its mirror_probability is not used)
-  PairOptions pair;            // preset, orientation, voxelisation, render look
+  int previews = 0;        // write previews/<id>.png for the first N samples of this run
+  int max_hairstyles = 0;  // use at most this many hairstyles (0 = all)
+  PoseOptions pose;        // rotation ranges (its mirror_probability is not used)
+  PairOptions pair;        // preset, orientation, voxelisation, render look
   bool quiet = false;
-  void Check() const;          // throws InvalidArgument naming the field
+  void Check() const;  // throws InvalidArgument naming the field
 };
 
 struct DatasetSummary {
-  int64_t samples = 0;   // samples of this shard
-  int64_t written = 0;   // made by this run
-  int64_t skipped = 0;   // already complete (resume)
+  int64_t samples = 0;  // samples of this shard
+  int64_t written = 0;  // made by this run
+  int64_t skipped = 0;  // already complete (resume)
   double seconds = 0;
   int64_t bytes = 0;     // bytes of this shard's sample files
   std::string manifest;  // path of the manifest written

@@ -90,7 +90,8 @@ Image PairPreview(const TrainingPair& pair) {
         out.at(3 * s + u, v, c) = pair.x.at(3, v, u);
       }
   paste(front, 4 * s, [](const Image& i, int u, int v, int c) { return i.at(u, v, c); });
-  paste(side, 4 * s + front.width, [](const Image& i, int u, int v, int c) { return i.at(u, v, c); });
+  paste(side, 4 * s + front.width,
+        [](const Image& i, int u, int v, int c) { return i.at(u, v, c); });
   return out;
 }
 

@@ -29,21 +29,21 @@ namespace hairgan {
 class Bust;
 
 struct PairOptions {
-  std::string preset = "cpu";        // sizes S, D, H, W (core/model_space.h)
-  int min_orient_iterations = 3;     // orientation iterations drawn uniformly in [min, max]
-  int max_orient_iterations = 5;     // (the paper: "randomly ranges from 3 to 5")
-  bool random_look = true;           // random hair colour / light / specular per pair
-  RenderOptions render;              // base render options (size is set from the preset)
-  OrientOptions orient;              // iterations are set per pair
+  std::string preset = "cpu";     // sizes S, D, H, W (core/model_space.h)
+  int min_orient_iterations = 3;  // orientation iterations drawn uniformly in [min, max]
+  int max_orient_iterations = 5;  // (the paper: "randomly ranges from 3 to 5")
+  bool random_look = true;        // random hair colour / light / specular per pair
+  RenderOptions render;           // base render options (size is set from the preset)
+  OrientOptions orient;           // iterations are set per pair
   DiffuseOptions diffuse;
   VoxelizeOptions voxelize;
-  void Check() const;                // throws InvalidArgument naming the field
+  void Check() const;  // throws InvalidArgument naming the field
 };
 
 struct TrainingPair {
-  Maps x;                 // [4, S, S] in [0, 1], DESIGN.md §3
-  Volume y;               // [3, D, H, W]
-  RenderResult render;    // the rendered strand image and its per-pixel maps (for previews)
+  Maps x;                     // [4, S, S] in [0, 1], DESIGN.md §3
+  Volume y;                   // [3, D, H, W]
+  RenderResult render;        // the rendered strand image and its per-pixel maps (for previews)
   std::vector<uint8_t> mask;  // hair mask used for X (render mask > 0.5), [v·S + u]
   int orient_iterations = 0;
 };

@@ -15,11 +15,11 @@ TEST(VolumeMetrics, KnownCounts) {
   Volume truth(3, 2, 4, 4), pred(3, 2, 4, 4);
   // Truth: 4 voxels pointing down (−y). Prediction: 3 of them (one reversed, one at 90°) + 2 extra.
   for (int w = 0; w < 4; ++w) Set(truth, 0, 0, w, {0, -1, 0});
-  Set(pred, 0, 0, 0, {0, -1, 0});                 // 0°
-  Set(pred, 0, 0, 1, {0, 1, 0});                  // 180° directed, 0° undirected
-  Set(pred, 0, 0, 2, {1, 0, 0});                  // 90°
+  Set(pred, 0, 0, 0, {0, -1, 0});  // 0°
+  Set(pred, 0, 0, 1, {0, 1, 0});   // 180° directed, 0° undirected
+  Set(pred, 0, 0, 2, {1, 0, 0});   // 90°
   Set(pred, 1, 3, 3, {1, 0, 0});
-  Set(pred, 1, 3, 2, {0.3f, 0, 0});               // ‖v‖ = 0.3 < 0.5: not occupied
+  Set(pred, 1, 3, 2, {0.3f, 0, 0});  // ‖v‖ = 0.3 < 0.5: not occupied
   Set(pred, 1, 2, 2, {0, 0, 1});
   const VolumeMetrics m = CompareVolumes(pred, truth);
   EXPECT_EQ(m.true_voxels, 4);

@@ -505,9 +505,9 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
     if (p.frizz > 0) {
       // Value noise over arc length: unit-variance Gaussian knots every kFrizzScale metres joined
       // by a C¹ cubic (smoothstep) blend, so a strand bends by about frizz / kFrizzScale (≈ 4° at
-      // the tip for 1 mm) whatever its point spacing. (Point-to-point white kicks, as before, kinked
-      // the 1.2 mm-spaced points of short hair by a median 43° per point near the tips: woolly,
-      // crosshatched renders; hairgen_test FrizzBendsShortHairSmoothly.)
+      // the tip for 1 mm) whatever its point spacing. (Point-to-point white kicks, as before,
+      // kinked the 1.2 mm-spaced points of short hair by a median 43° per point near the tips:
+      // woolly, crosshatched renders; hairgen_test FrizzBendsShortHairSmoothly.)
       const double length = spacing[i] * (points - 1);
       const int knots = static_cast<int>(std::ceil(length / kFrizzScale)) + 2;
       std::vector<Vec3> knot(knots);

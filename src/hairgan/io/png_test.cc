@@ -14,7 +14,8 @@ namespace hairgan {
 namespace {
 
 TEST(Png, RoundTripEveryChannelCount) {
-  const std::string path = (std::filesystem::temp_directory_path() / "hairgan_png_test.png").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "hairgan_png_test.png").string();
   for (int c = 1; c <= 4; ++c) {
     Image image(7, 5, c);
     for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = (i * 37 % 256) / 255.0f;
@@ -29,7 +30,8 @@ TEST(Png, RoundTripEveryChannelCount) {
 }
 
 TEST(Png, TextChunksRoundTripAndKeepThePixels) {
-  const std::string path = (std::filesystem::temp_directory_path() / "hairgan_png_text.png").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "hairgan_png_text.png").string();
   Image image(9, 4, 3);
   for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = (i * 53 % 256) / 255.0f;
   WritePng(path, image, {{"hairgan:mask-space", "aligned"}, {"Comment", "two words"}});
@@ -59,7 +61,8 @@ uint32_t Crc32(const uint8_t* data, size_t size) {
 }
 
 TEST(Png, OversizedHeaderIsRefusedBeforeDecoding) {
-  const std::string path = (std::filesystem::temp_directory_path() / "hairgan_png_big.png").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "hairgan_png_big.png").string();
   WritePng(path, Image(4, 3, 3, 0.5f));
   std::vector<uint8_t> bytes = ReadFileBytes(path);
   // IHDR: length at 8, type at 12, width and height at 16 and 20, CRC of type + data at 29.
@@ -67,8 +70,9 @@ TEST(Png, OversizedHeaderIsRefusedBeforeDecoding) {
   std::copy(size, size + 8, bytes.begin() + 16);
   const uint32_t crc = Crc32(bytes.data() + 12, 17);
   for (int i = 0; i < 4; ++i) bytes[29 + i] = static_cast<uint8_t>(crc >> (24 - 8 * i));
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                              static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
   try {
     ReadPng(path);
     FAIL();
@@ -105,7 +109,8 @@ TEST(PictureSize, LimitAndJpegFrameHeader) {
 }
 
 TEST(Png, GarbageIsAFormatErrorNamingTheFile) {
-  const std::string path = (std::filesystem::temp_directory_path() / "hairgan_png_bad.png").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "hairgan_png_bad.png").string();
   std::ofstream(path, std::ios::binary) << "\x89PNG but not really";
   try {
     ReadPng(path);

@@ -62,7 +62,7 @@ Eigen::Vector3d GrowthField::SampleField(const Eigen::Vector3d& p) const {
   return Sample(*data_, p, nullptr);
 }
 Eigen::Vector3d GrowthField::SampleField(const Eigen::Vector3d& p,
-                                              const Eigen::Vector3d& reference) const {
+                                         const Eigen::Vector3d& reference) const {
   return Sample(*data_, p, &reference);
 }
 Eigen::Vector3f GrowthField::At(int d, int h, int w) const {
@@ -76,7 +76,7 @@ void GrowthField::Set(int d, int h, int w, const Eigen::Vector3f& v) {
 const VoxelGrid& GrowthField::grid() const { return data_->lattice.grid(); }
 
 GrowthField BuildGrowthField(const FieldOptions& options, const Volume& volume,
-                                       const RoughShape& shape) {
+                             const RoughShape& shape) {
   options.Check();
   const RoughShape::Data& sd = shape.data();
   const Lattice& lat = sd.lattice;

@@ -63,6 +63,6 @@ class GrowthField {
 
 // Builds the field (steps 1–4 above). The volume must be the one `shape` was built from.
 GrowthField BuildGrowthField(const FieldOptions& options, const Volume& volume,
-                                       const RoughShape& shape);
+                             const RoughShape& shape);
 
 }  // namespace hairgan

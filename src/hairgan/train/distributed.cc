@@ -1,10 +1,9 @@
 #include "hairgan/train/distributed.h"
 
-#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
-#include <torch/csrc/distributed/c10d/TCPStore.hpp>
-
 #include <chrono>
 #include <cstdlib>
+#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
+#include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
 #include "hairgan/core/errors.h"
 
@@ -76,13 +75,16 @@ class GlooDistributed : public Distributed {
 int EnvInt(const char* name, bool required, int fallback) {
   const char* v = std::getenv(name);
   if (v == nullptr || *v == '\0') {
-    if (required) throw InvalidArgument(std::string("distributed training needs the environment variable ") + name);
+    if (required)
+      throw InvalidArgument(std::string("distributed training needs the environment variable ") +
+                            name);
     return fallback;
   }
   char* end = nullptr;
   const long x = std::strtol(v, &end, 10);
   if (*end != '\0' || x < 0) {
-    throw InvalidArgument(std::string("environment variable ") + name + "='" + v + "' is not a non-negative integer");
+    throw InvalidArgument(std::string("environment variable ") + name + "='" + v +
+                          "' is not a non-negative integer");
   }
   return static_cast<int>(x);
 }

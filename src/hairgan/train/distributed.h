@@ -3,8 +3,9 @@
 // Launched the torchrun way: every process gets MASTER_ADDR, MASTER_PORT, RANK, WORLD_SIZE (and
 // LOCAL_RANK, the GPU index on its machine). Rank 0 hosts the rendezvous store (c10d::TCPStore).
 // Backend: Gloo, which all-reduces CPU and CUDA tensors alike (an NCCL backend would be faster on
-// multi-GPU machines; not built yet, since Debian's libtorch has no NCCL to test it). Each step every rank computes gradients on its own slice of the global
-// batch; AllReduceMean averages them, so all ranks apply the same update and stay identical.
+// multi-GPU machines; not built yet, since Debian's libtorch has no NCCL to test it). Each step
+// every rank computes gradients on its own slice of the global batch; AllReduceMean averages them,
+// so all ranks apply the same update and stay identical.
 #pragma once
 
 #include <torch/torch.h>

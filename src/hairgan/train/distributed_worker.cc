@@ -8,7 +8,8 @@
 int main(int argc, char** argv) {
   using namespace hairgan::train;
   if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT_PREFIX (with MASTER_ADDR, MASTER_PORT, RANK, WORLD_SIZE)\n", argv[0]);
+    std::fprintf(stderr, "usage: %s OUT_PREFIX (with MASTER_ADDR, MASTER_PORT, RANK, WORLD_SIZE)\n",
+                 argv[0]);
     return 2;
   }
   try {
@@ -25,7 +26,8 @@ int main(int argc, char** argv) {
                dist->world_size(), 1, 3);
     const std::vector<float> p = FlattenParameters(trainer.generator());
     std::ofstream f(std::string(argv[1]) + "." + std::to_string(dist->rank()), std::ios::binary);
-    f.write(reinterpret_cast<const char*>(p.data()), static_cast<std::streamsize>(p.size() * sizeof(float)));
+    f.write(reinterpret_cast<const char*>(p.data()),
+            static_cast<std::streamsize>(p.size() * sizeof(float)));
     return f ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "worker: %s\n", e.what());

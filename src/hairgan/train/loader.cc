@@ -104,7 +104,9 @@ void LoaderOptions::Check() const {
 
 BatchLoader::BatchLoader(const LoaderOptions& options, std::shared_ptr<const SampleSource> source,
                          int64_t start_step)
-    : options_(options), source_(std::move(source)), next_to_load_(start_step),
+    : options_(options),
+      source_(std::move(source)),
+      next_to_load_(start_step),
       next_to_return_(start_step) {
   options_.Check();
   for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this] { Work(); });
@@ -124,9 +126,8 @@ void BatchLoader::Work() {
     int64_t step;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      changed_.wait(lock, [&] {
-        return stopping_ || next_to_load_ < next_to_return_ + options_.prefetch;
-      });
+      changed_.wait(
+          lock, [&] { return stopping_ || next_to_load_ < next_to_return_ + options_.prefetch; });
       if (stopping_) return;
       step = next_to_load_++;
     }

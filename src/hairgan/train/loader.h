@@ -38,7 +38,8 @@ class SampleSource {
 class DatasetSource : public SampleSource {
  public:
   // Throws InvalidArgument when the split is empty or the dataset's preset is not `preset`.
-  DatasetSource(const std::string& dataset_dir, const std::string& split, const std::string& preset);
+  DatasetSource(const std::string& dataset_dir, const std::string& split,
+                const std::string& preset);
   int64_t size() const override { return static_cast<int64_t>(records_.size()); }
   void Load(int64_t index, Maps* x, Volume* y) const override;
   std::string Name(int64_t index) const override { return records_[index].id; }
@@ -76,9 +77,9 @@ struct Batch {
 Batch LoadBatch(const SampleSource& source, const std::vector<int64_t>& samples, int64_t step);
 
 struct LoaderOptions {
-  int batch_size = 4;   // per process
-  int workers = 2;      // loader threads (≥ 1)
-  int prefetch = 4;     // batches loaded ahead (≥ 1)
+  int batch_size = 4;  // per process
+  int workers = 2;     // loader threads (≥ 1)
+  int prefetch = 4;    // batches loaded ahead (≥ 1)
   uint64_t seed = 1;
   int rank = 0, world_size = 1;  // data parallelism
   void Check() const;

@@ -43,7 +43,8 @@ torch::Tensor GradientPenalty(net::Discriminator& d, const torch::Tensor& maps,
 
 DiscriminatorLoss ComputeDiscriminatorLoss(const LossOptions& o, net::Discriminator& d,
                                            const torch::Tensor& maps, const torch::Tensor& real,
-                                           const torch::Tensor& fake, const torch::Tensor& epsilon) {
+                                           const torch::Tensor& fake,
+                                           const torch::Tensor& epsilon) {
   const torch::Tensor real_score = d->forward(maps, real).mean();
   const torch::Tensor fake_score = d->forward(maps, fake).mean();
   DiscriminatorLoss out;

@@ -17,10 +17,10 @@
 namespace hairgan::train {
 
 struct LossOptions {
-  double lambda_gp = 10.0;    // gradient-penalty weight λ
-  double alpha = 1e-2;        // content weight α
-  double beta = 5.0;          // style weight β (β/α = 5e2 in the paper)
-  double adversarial = 0.0;   // weight of the optional −E[D(Ỹ)] term (off, as in the authors' code)
+  double lambda_gp = 10.0;  // gradient-penalty weight λ
+  double alpha = 1e-2;      // content weight α
+  double beta = 5.0;        // style weight β (β/α = 5e2 in the paper)
+  double adversarial = 0.0;  // weight of the optional −E[D(Ỹ)] term (off, as in the authors' code)
   std::vector<int> content_layers = {0, 3, 6};
   std::vector<int> style_layers = {0, 1, 2, 3, 4};
   void Check() const;
@@ -41,8 +41,8 @@ torch::Tensor GradientPenalty(net::Discriminator& discriminator, const torch::Te
                               const torch::Tensor& epsilon);
 
 struct DiscriminatorLoss {
-  torch::Tensor total;        // L_D = E[D(Ỹ)] − E[D(Y)] + λ·GP
-  double wasserstein = 0;     // E[D(Y)] − E[D(Ỹ)] (the critic's distance estimate)
+  torch::Tensor total;     // L_D = E[D(Ỹ)] − E[D(Y)] + λ·GP
+  double wasserstein = 0;  // E[D(Y)] − E[D(Ỹ)] (the critic's distance estimate)
   double gradient_penalty = 0;
 };
 // `fake` must be detached from the generator by the caller.
@@ -52,9 +52,9 @@ DiscriminatorLoss ComputeDiscriminatorLoss(const LossOptions& options,
                                            const torch::Tensor& fake, const torch::Tensor& epsilon);
 
 struct GeneratorLoss {
-  torch::Tensor total;   // α Σ content + β Σ style (+ adversarial weight · −E[D(Ỹ)])
-  double content = 0;    // Σ_l L^l_content (unweighted)
-  double style = 0;      // Σ_l L^l_style (unweighted)
+  torch::Tensor total;     // α Σ content + β Σ style (+ adversarial weight · −E[D(Ỹ)])
+  double content = 0;      // Σ_l L^l_content (unweighted)
+  double style = 0;        // Σ_l L^l_style (unweighted)
   double adversarial = 0;  // −E[D(Ỹ)]
 };
 // `fake` carries the generator's graph; gradients flow through D's features into G.

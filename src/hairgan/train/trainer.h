@@ -39,14 +39,14 @@ struct TrainOptions {
   double lr_d = 3e-4, lr_g = 1e-4;  // Adam learning rates of D and G
   double beta1 = 0.0, beta2 = 0.9;  // Adam betas
   LossOptions losses;
-  uint64_t seed = 1;                // module initialisation, batch order, ε
-  int log_every = 10;               // steps between rows of train_log.csv
-  int validate_every = 500;         // steps between validations (0: never)
-  int validation_samples = 16;      // val samples used per validation (≤ the split's size)
-  int checkpoint_every = 500;       // steps between checkpoints (a final one is always written)
-  int keep_checkpoints = 3;         // newest checkpoints kept
+  uint64_t seed = 1;            // module initialisation, batch order, ε
+  int log_every = 10;           // steps between rows of train_log.csv
+  int validate_every = 500;     // steps between validations (0: never)
+  int validation_samples = 16;  // val samples used per validation (≤ the split's size)
+  int checkpoint_every = 500;   // steps between checkpoints (a final one is always written)
+  int keep_checkpoints = 3;     // newest checkpoints kept
   int loader_workers = 2, prefetch = 4;
-  bool quiet = false;               // no progress bar
+  bool quiet = false;  // no progress bar
   void Check() const;
   nlohmann::json ToJson() const;
 };
@@ -100,15 +100,15 @@ struct TrainSummary {
   int64_t first_step = 0, last_step = 0;
   double seconds = 0;
   bool interrupted = false;
-  std::string checkpoint;   // newest checkpoint written
+  std::string checkpoint;  // newest checkpoint written
   nlohmann::json last_validation;
 };
 
 // The whole run: loads train (and val) samples of `data_dir`, writes into `run_dir` (logs,
-// checkpoints, model.pt = the newest generator, best_model.pt = the generator of the best validation
-// IoU so far, options.json); `resume` continues from the newest checkpoint there (and keeps the
-// best validation IoU of best_model.pt) with the learning rates of `options` (equal to the
-// checkpoint's run, it continues exactly; lower, it fine-tunes).
+// checkpoints, model.pt = the newest generator, best_model.pt = the generator of the best
+// validation IoU so far, options.json); `resume` continues from the newest checkpoint there (and
+// keeps the best validation IoU of best_model.pt) with the learning rates of `options` (equal to
+// the checkpoint's run, it continues exactly; lower, it fine-tunes).
 TrainSummary RunTraining(const TrainOptions& options, const std::string& data_dir,
                          const std::string& run_dir, bool resume,
                          std::shared_ptr<const SampleSource> train_source = nullptr,

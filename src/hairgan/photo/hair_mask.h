@@ -1,6 +1,26 @@
-// Automatic hair segmentation of an aligned portrait, without a learned model (DESIGN.md §1).
+// Automatic hair segmentation of an aligned portrait (DESIGN.md §1).
 //
-// Method: OpenCV GrabCut (iterated graph cuts on colour Gaussian mixtures, Rother et al. 2004),
+// With a person matte (`person`: the learned matte of person_matte.h warped into the aligned
+// image; docs/photo.md "Hair mask v2"): hair ⊂ person (matte ≥ person_threshold). At work_size,
+// "up" perpendicular to the eye line, a skin colour model (a Gaussian in CIE L*a*b*, its farthest
+// quarter dropped, colour_variance_floor added) is fitted on the cheeks under the eyes and the nose
+// (landmark polygons), and on the forehead strip forehead_strip_m above the inner brows when that
+// strip's mean is within forehead_delta_e of the cheeks'; skin = within skin_distance (Mahalanobis).
+// GrabCut seeds: definite background = outside the person or farther than max_hair_reach_m from
+// the head silhouette above the chin (1.5 × below it), the face hull (below), skin within
+// skin_reach_m of the face (forehead, temples, ears), the neck column below the chin, pixels
+// outside the photo; definite hair = non-skin person pixels above the brows by more than
+// crown_fraction of the brow → person-top distance, eroded by crown_erode_m (side_seeds: also
+// non-skin pixels beside the face); probable hair = the rest of the person above the chin;
+// probable background = the person below the chin and skin-coloured pixels. Outside the person the
+// image handed to GrabCut is one flat colour, so its background model learns face, skin and
+// clothes, not the real background (dark hair on a dark background stays hair). Then the Gabor
+// cue, the components touching the definite hair, small holes, ∩ person, and the up-sampling as
+// below. Doubts go to `warnings` (hair on the image / photo edge, headwear suspected, an unusual
+// hair area, no non-skin crown); see HairMaskOptions. Still wrong on headwear (a cap is hair),
+// foreheads lighter than the cheeks, dark hair against dark clothes (docs/photo.md).
+//
+// Without a person matte (empty `person`): OpenCV GrabCut (iterated graph cuts on colour Gaussian mixtures, Rother et al. 2004),
 // run on the aligned model-space image shrunk to `work_size`², seeded from geometry that the
 // alignment provides — the detected landmarks mapped into model space and the silhouette of the
 // posed bust (its depth map > 0), which lies where the head lies in the photo:
@@ -82,7 +102,9 @@ struct HairMaskSeeds {
 // `aligned_landmarks`: the 68 landmarks in model-image pixels at S (Alignment::PhotoToModel);
 // `bust_depth`: BustDepthMap of the posed bust at S (> 0 inside its silhouette); `coverage`:
 // empty or S·S bytes, 0 where the aligned image lies outside the photo. Throws InvalidArgument for
-// inconsistent sizes. `seeds`, when given, receives the seed labels.
+// inconsistent sizes. `seeds`, when given, receives the seed labels. `person`: empty (the method
+// without a matte) or S·S person probabilities (PhotoResult::person); `warnings`, when given,
+// receives the doubts (with a matte only).
 std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Image& aligned,
                                       const std::vector<Eigen::Vector2d>& aligned_landmarks,
                                       const std::vector<float>& bust_depth,

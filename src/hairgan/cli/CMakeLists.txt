@@ -55,6 +55,10 @@ if(TARGET hairgan_pipeline)
   add_test(NAME cli.ReconstructErrors
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/reconstruct_errors.sh $<TARGET_FILE:hairgan>
                    ${CMAKE_SOURCE_DIR}/examples/astronaut.png)
+  # Two development-set photos (a small face; a cap that must be warned about).
+  add_test(NAME cli.ReconstructDevelopmentPhotos
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/reconstruct_devset.sh $<TARGET_FILE:hairgan>)
+  set_tests_properties(cli.ReconstructDevelopmentPhotos PROPERTIES TIMEOUT 180)
 endif()
 
 # hairgan's output in Debian's Blender, headless (scripts/blender_import_hair.py, the default OBJ).

@@ -6,7 +6,8 @@
 #               the hair, and its default front view's hair silhouette has IoU >= 0.9 with
 #               hairgan's own front render of the strands (RenderStrands, camera of DESIGN.md §2)
 #   load        pages of a 1-strand file (100 points, no bust) and of a 30,000-strand file (40
-#               points each, to keep the test short: 1.2 M points, 7.7 MB) load the same way
+#               points each, to keep the test short: 1.2 M points, 7.7 MB) load the same way; a
+#               page with a planted console error must fail the same check
 # Usage: viewer_browser.sh silhouette|load HAIRGAN_BINARY HAIRGAN_VIEWER_CHECK
 set -euo pipefail
 mode="$1"
@@ -40,6 +41,19 @@ case "$mode" in
     "$hg" view "$tmp/many.hair" -o "$tmp/many.html"
     "$check" load --chromium "$chromium" "$tmp/one.html" "$tmp/one.data" \
       "$tmp/many.html" "$tmp/many.hair"
+    # The check must see a page's problems: a page with a planted console error fails it.
+    sed 's|<script type="application/json" id="hairgan-meta">|<script>console.error("planted")</script>&|' \
+      "$tmp/one.html" >"$tmp/planted.html"
+    if "$check" load --chromium "$chromium" "$tmp/planted.html" "$tmp/one.data" >"$tmp/planted.out"; then
+      echo "FAIL: a page with a console error passed the check"
+      exit 1
+    fi
+    if ! grep -qF 'console.error: "planted"' "$tmp/planted.out"; then
+      echo "FAIL: the planted console error was not reported:"
+      cat "$tmp/planted.out"
+      exit 1
+    fi
+    echo "ok: the planted console error was caught"
     ;;
   *)
     echo "usage: viewer_browser.sh silhouette|load HAIRGAN_BINARY HAIRGAN_VIEWER_CHECK" >&2

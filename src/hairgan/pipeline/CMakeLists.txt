@@ -5,7 +5,7 @@ add_library(hairgan_pipeline
 )
 target_include_directories(hairgan_pipeline PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_pipeline PUBLIC hairgan_photo hairgan_net hairgan_synth hairgan_eval hairgan_dataset
-                                              hairgan_render hairgan_io)
+                                              hairgan_render hairgan_viewer hairgan_io)
 include(GNUInstallDirs)
 target_compile_definitions(hairgan_pipeline PRIVATE
   HAIRGAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

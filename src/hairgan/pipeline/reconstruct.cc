@@ -22,6 +22,7 @@
 #include "hairgan/render/contact_sheet.h"
 #include "hairgan/render/render.h"
 #include "hairgan/render/views.h"
+#include "hairgan/viewer/viewer.h"
 #if HAIRGAN_HAS_VDB
 #include "hairgan/io/volume_vdb.h"
 #endif
@@ -370,6 +371,21 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
         pictures.push_back(v.color);
       WritePng(path("views.png"), TileImages(pictures));
     }
+    // The interactive page: the turned bust, the aligned photo as its backdrop, the hair in the
+    // colour of the photo's hair (the median inside the mask).
+    const std::optional<Eigen::Vector3f> hair_color =
+        MedianMaskedColor(r.photo.aligned, r.photo.mask);
+    {
+      ViewerOptions vo;
+      const std::string photo_name = fs::path(r.photo_path).filename().string();
+      vo.title = "hairgan: " + (photo_name.empty() ? std::string("reconstruction") : photo_name);
+      vo.source = photo_name.empty() ? "" : photo_name + " (reconstruction)";
+      if (hair_color) vo.hair_color = *hair_color;
+      vo.head_center = r.photo.posed_bust.HeadCenter();
+      vo.photo_path = (staging / "aligned.png").string();
+      const TriangleMesh turned_mesh = r.photo.posed_bust.Mesh();
+      WriteViewerPage(vo, r.hair, &turned_mesh, path("viewer.html"));
+    }
     nlohmann::json report;
     report["photo"] = r.photo_path;
     report["model"] = r.model_path;
@@ -389,6 +405,9 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     }();
     report["warnings"] = r.photo.warnings;
     report["strands"] = StatsJson(r.hair);
+    report["hair_color_srgb"] =
+        hair_color ? nlohmann::json{hair_color->x(), hair_color->y(), hair_color->z()}
+                   : nlohmann::json();
     report["metrics"] = {{"silhouette_iou", metrics.image.silhouette_iou},
                          {"silhouette_precision", metrics.image.precision},
                          {"silhouette_recall", metrics.image.recall},

@@ -158,6 +158,10 @@ std::string BlenderCommand(const OutputOptions& options, const std::string& outp
 //   overlay.png   [aligned photo | PhotoOverlay: mask tinted, directions, detected (green) and bust
 //                 (red) landmarks]
 //   views.png     front, left, back and right renders of the result on the turned bust
+//   viewer.html   interactive 3D page (viewer/viewer.h): strands, turned bust, aligned.png as the
+//                 backdrop, hair in the photo's hair colour (MedianMaskedColor of the aligned
+//                 photo inside the mask, also in report.json as hair_color_srgb; none: the
+//                 viewer's default brown)
 //   report.json   photo, model, face count, alignment, timings, metrics, strand statistics,
 //                 "warnings" (PhotoResult::warnings: doubts about the mask; [] when none)
 // Everything is written to a temporary sibling folder first and renamed into place only when

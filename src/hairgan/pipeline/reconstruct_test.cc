@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
@@ -19,6 +20,7 @@
 #include "hairgan/render/render.h"
 #include "hairgan/train/loader.h"
 #include "hairgan/train/trainer.h"
+#include "hairgan/viewer/viewer.h"
 
 namespace hairgan {
 namespace {
@@ -148,7 +150,7 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
   for (const char* name :
        {"hair.data", "hair.hair", "hair.usda", "hair.ply", "bust.obj", "volume.npy", "x.npy",
         "aligned.png", "mask.png", "person.png", "orientation.png", "confidence.png", "depth.png", "overlay.png",
-        "views.png", "report.json"}) {
+        "views.png", "viewer.html", "report.json"}) {
     EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
     EXPECT_GT(fs::file_size(out / name), 0u) << name;
   }
@@ -163,6 +165,23 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
     worst = std::max(worst, double((written.vertices[i] - turned.vertices[i]).norm()));
   EXPECT_LT(worst, 1e-5);
   EXPECT_EQ(ReadVolumeNpy((out / "volume.npy").string()).VoxelCount(), r.volume.VoxelCount());
+  // The hair colour of the portrait (RenderOptions' brown, shaded) is measured inside the mask:
+  // brown (red > green > blue) in the report, and the page embeds the aligned photo.
+  const auto color = MedianMaskedColor(r.photo.aligned, r.photo.mask);
+  ASSERT_TRUE(color.has_value());
+  EXPECT_GT(color->x(), color->y());
+  EXPECT_GT(color->y(), color->z());
+  EXPECT_GT(color->x(), 0.1f);
+  EXPECT_LT(color->x(), 0.7f);
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  ASSERT_EQ(report["hair_color_srgb"].size(), 3u);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_FLOAT_EQ(report["hair_color_srgb"][c].get<float>(), (*color)[c]);
+  std::ifstream page_file(out / "viewer.html");
+  const std::string page((std::istreambuf_iterator<char>(page_file)), {});
+  EXPECT_NE(page.find("\"format\":\"hairgan-viewer/1\""), std::string::npos);
+  EXPECT_NE(page.find("<img id=\"hairgan-photo\" alt=\"\" hidden src=\"data:image/png;base64,"),
+            std::string::npos);
   const Image mask = ReadPng((out / "mask.png").string());
   EXPECT_EQ(mask.width, 128);
   EXPECT_EQ(timings.back().stage, "write");

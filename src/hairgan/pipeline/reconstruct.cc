@@ -361,9 +361,14 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     WritePng(path("confidence.png"), MapChannel(r.photo.x, 2));
     WritePng(path("depth.png"), MapChannel(r.photo.x, 3));
     WritePng(path("overlay.png"), TileImages({Rgb(r.photo.aligned), PhotoOverlay(r.photo)}));
+    // The hair colour of the photo (the median inside the mask): the previews and the
+    // interactive page draw the strands in it.
+    const std::optional<Eigen::Vector3f> hair_color =
+        MedianMaskedColor(r.photo.aligned, r.photo.mask);
     {
       RenderOptions ro;
       ro.size = options.preview_size;
+      if (hair_color) ro.hair_color = *hair_color;
       const Bust& turned = r.photo.posed_bust;
       std::vector<Image> pictures;
       for (const RenderResult& v :
@@ -372,9 +377,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
       WritePng(path("views.png"), TileImages(pictures));
     }
     // The interactive page: the turned bust, the aligned photo as its backdrop, the hair in the
-    // colour of the photo's hair (the median inside the mask).
-    const std::optional<Eigen::Vector3f> hair_color =
-        MedianMaskedColor(r.photo.aligned, r.photo.mask);
+    // photo's hair colour.
     {
       ViewerOptions vo;
       const std::string photo_name = fs::path(r.photo_path).filename().string();

@@ -157,7 +157,8 @@ std::string BlenderCommand(const OutputOptions& options, const std::string& outp
 //   orientation.png, confidence.png, depth.png         the maps X as pictures
 //   overlay.png   [aligned photo | PhotoOverlay: mask tinted, directions, detected (green) and bust
 //                 (red) landmarks]
-//   views.png     front, left, back and right renders of the result on the turned bust
+//   views.png     front, left, back and right renders of the result on the turned bust, the
+//                 strands in the photo's hair colour (as viewer.html)
 //   viewer.html   interactive 3D page (viewer/viewer.h): strands, turned bust, aligned.png as the
 //                 backdrop, hair in the photo's hair colour (MedianMaskedColor of the aligned
 //                 photo inside the mask, also in report.json as hair_color_srgb; none: the

@@ -251,6 +251,35 @@ nlohmann::json HeadlessBrowser::WaitFor(const std::string& expression, const std
   }
 }
 
+void HeadlessBrowser::Drag(double x0, double y0, double x1, double y1, int steps, bool shift) {
+  auto mouse = [&](const char* type, double x, double y, int buttons) {
+    Call("Input.dispatchMouseEvent", {{"type", type},
+                                      {"x", x},
+                                      {"y", y},
+                                      {"button", "left"},
+                                      {"buttons", buttons},
+                                      {"modifiers", shift ? 8 : 0},
+                                      {"clickCount", 1}});
+  };
+  mouse("mouseMoved", x0, y0, 0);
+  mouse("mousePressed", x0, y0, 1);
+  for (int i = 1; i <= steps; ++i) {
+    const double t = double(i) / steps;
+    mouse("mouseMoved", x0 + t * (x1 - x0), y0 + t * (y1 - y0), 1);
+  }
+  mouse("mouseReleased", x1, y1, 0);
+}
+
+void HeadlessBrowser::Wheel(double x, double y, double delta_y) {
+  Call("Input.dispatchMouseEvent",
+       {{"type", "mouseWheel"}, {"x", x}, {"y", y}, {"deltaX", 0}, {"deltaY", delta_y}});
+}
+
+void HeadlessBrowser::PressKey(const std::string& key) {
+  Call("Input.dispatchKeyEvent", {{"type", "keyDown"}, {"key", key}, {"text", key}});
+  Call("Input.dispatchKeyEvent", {{"type", "keyUp"}, {"key", key}});
+}
+
 std::vector<uint8_t> HeadlessBrowser::Screenshot() {
   const nlohmann::json result = Call("Page.captureScreenshot", {{"format", "png"}});
   return DecodeBase64(result["data"].get<std::string>());

@@ -35,6 +35,13 @@ class HeadlessBrowser {
   nlohmann::json Evaluate(const std::string& expression);
   // Polls `expression` every 50 ms until it is truthy; throws on timeout naming `what`.
   nlohmann::json WaitFor(const std::string& expression, const std::string& what);
+  // A left-button mouse drag from (x0, y0) to (x1, y1) (CSS pixels) in `steps` moves, with the
+  // shift key held when `shift`.
+  void Drag(double x0, double y0, double x1, double y1, int steps, bool shift = false);
+  // A mouse wheel turn at (x, y) (CSS pixels) by `delta_y` (negative = away from the user).
+  void Wheel(double x, double y, double delta_y);
+  // A key pressed and released (`key` as KeyboardEvent.key, one printable character).
+  void PressKey(const std::string& key);
   // PNG bytes of the viewport.
   std::vector<uint8_t> Screenshot();
   // Console errors / warnings, exceptions and log warnings / errors since the last call.

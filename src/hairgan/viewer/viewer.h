@@ -48,7 +48,7 @@
 // the geometry was decoded), data-first-frame-ms (performance.now() when the first frame was
 // complete), data-frame-ms (the time that frame took), data-antialias (multisampling: off where
 // the browser renders WebGL in software), data-frames (frames drawn so far), data-drawn-strands
-// (in the last frame), data-drawn-pixels (`test`), data-bench-frames, data-bench-median-ms,
+// and data-camera (of the last frame: "yaw pitch zoom pan_x pan_y", degrees and metres), data-drawn-pixels (`test`), data-bench-frames, data-bench-median-ms,
 // data-bench-p90-ms, data-bench-mean-ms, data-bench-strands (`bench`).
 #pragma once
 

@@ -14,7 +14,12 @@
 //          silhouette IoU of page (pixel mean > 0.5) and render (mask > 0.5) ≥ X (default 0.9);
 //          in the default view ≥ 90 % of the render's hair pixels off the bust differ from the
 //          background and ≥ 98 % of the pixels that are neither hair nor bust keep it;
-//       3. with --orbit, #shot&ORBIT is captured to DIR/orbit.png (for eyes).
+//       3. the controls: a mouse drag, a wheel turn and a shift-drag must orbit, zoom and pan the
+//          camera and change > 5 % of the pixels (DIR/moved.png), the R key reset the camera and
+//          bring back the front view (≤ 0.1 % of the pixels differ, DIR/reset.png), the density
+//          slider at 10 % draw 10 % of the strands, and unticking the bust show the background on
+//          ≥ 98 % of the bust's pixels with no hair in front of or behind it (DIR/no_bust.png);
+//       4. with --orbit, #shot&ORBIT is captured to DIR/orbit.png (for eyes).
 //   hairgan_viewer_check load --chromium C PAGE STRANDS [PAGE STRANDS …]
 //       Each page (256² viewport) must become ready with no problem, report its file's counts and
 //       draw something; prints the load-to-first-frame time.
@@ -211,6 +216,57 @@ int Check(const Args& a) {
           ", not the viewport");
   if (failures.count) return 1;
 
+  // The controls: a drag turns the view, R brings the front view back exactly, the density slider
+  // draws that share of the strands, the bust check box takes the bust away.
+  const int64_t strands = DrawnCounts(hair).first;
+  int64_t frames =
+      Attribute(browser.Evaluate("Object.assign({}, document.body.dataset)"), "frames");
+  // Waits for the full frame after an action; returns the page's camera ("yaw pitch zoom pan_x
+  // pan_y").
+  auto redrawn = [&](int64_t drawn_strands, const std::string& what) {
+    browser.WaitFor("Number(document.body.dataset.frames) > " + std::to_string(frames) +
+                        " && document.body.dataset.drawnStrands === '" +
+                        std::to_string(drawn_strands) + "'",
+                    what);
+    WaitTwoFrames(browser);
+    const nlohmann::json status = browser.Evaluate("Object.assign({}, document.body.dataset)");
+    CheckPage(browser, status, fs::path(page).filename().string() + " after " + what, hair,
+              &failures);
+    frames = Attribute(status, "frames");
+    std::vector<double> camera(5, 0.0);
+    std::sscanf(status.value("camera", "").c_str(), "%lf %lf %lf %lf %lf", &camera[0], &camera[1],
+                &camera[2], &camera[3], &camera[4]);
+    return camera;
+  };
+  browser.Drag(0.5 * s, 0.5 * s, 0.75 * s, 0.55 * s, 8);                // orbit
+  browser.Wheel(0.5 * s, 0.5 * s, -300);                                // zoom in about the centre
+  browser.Drag(0.5 * s, 0.5 * s, 0.6 * s, 0.5 * s, 4, /*shift=*/true);  // pan to the right
+  const std::vector<double> moved = redrawn(strands, "orbit, zoom and pan");
+  std::printf(
+      "after a drag, a wheel turn and a shift-drag: yaw %.1f deg, pitch %.1f deg, zoom "
+      "%.3f, pan (%.4f, %.4f) m\n",
+      moved[0], moved[1], moved[2], moved[3], moved[4]);
+  failures.Check(moved[0] > 10 && moved[1] > 1, "the drag did not orbit (yaw right, pitch down)");
+  failures.Check(moved[2] > 1.2, "the wheel did not zoom in");
+  failures.Check(moved[3] < -1e-3 && std::abs(moved[4]) < 1e-3,
+                 "the shift-drag did not pan sideways");
+  const Image turned = Capture(browser, out / "moved.png");
+  browser.PressKey("r");
+  const std::vector<double> front = redrawn(strands, "R");
+  failures.Check(front == std::vector<double>{0, 0, 1, 0, 0}, "R did not reset the camera");
+  const Image reset = Capture(browser, out / "reset.png");
+  browser.Evaluate(
+      "(() => { const d = document.getElementById('density'); d.value = 10;"
+      " d.dispatchEvent(new Event('input')); return 1; })()");
+  redrawn(std::max<int64_t>(strands > 0 ? 1 : 0, std::llround(strands * 0.1)), "density 10 %");
+  browser.Evaluate(
+      "(() => { const d = document.getElementById('density'); d.value = 100;"
+      " d.dispatchEvent(new Event('input'));"
+      " const b = document.getElementById('show-bust'); b.checked = false;"
+      " b.dispatchEvent(new Event('input')); return 1; })()");
+  redrawn(strands, "bust off");
+  const Image no_bust = Capture(browser, out / "no_bust.png");
+
   RenderOptions ro;
   ro.size = s;
   ro.draw_bust = false;
@@ -220,10 +276,22 @@ int Check(const Args& a) {
   RenderOptions bust_only = ro;
   bust_only.draw_bust = true;
   const RenderResult bust_render = RenderStrands(bust_only, HairModel(), &bust);
+  const RenderResult unhidden = RenderStrands(ro, hair);  // no bust to hide anything
 
   const ViewerOptions defaults;
+  auto differs = [](const Image& a, const Image& b, int u, int v, float by) {
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(a.at(u, v, c) - b.at(u, v, c)) > by) return true;
+    return false;
+  };
+  auto background = [&](const Image& a, int u, int v) {
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(a.at(u, v, c) - defaults.background[c]) > 0.06f) return false;
+    return true;
+  };
   int64_t both = 0, either = 0, page_px = 0, render_px = 0;
   int64_t hair_off_bust = 0, hair_drawn = 0, empty = 0, empty_kept = 0;
+  int64_t changed_by_drag = 0, changed_by_reset = 0, bare_bust = 0, bust_removed = 0;
   for (int v = 0; v < s; ++v) {
     for (int u = 0; u < s; ++u) {
       const float mean =
@@ -246,6 +314,12 @@ int Check(const Args& a) {
         ++empty;
         empty_kept += difference <= 0.06f;
       }
+      changed_by_drag += differs(turned, shot, u, v, 0.02f);
+      changed_by_reset += differs(reset, shot, u, v, 0.02f);
+      if (on_bust && unhidden.mask.at(u, v) == 0.0f) {  // no hair there, even behind the bust
+        ++bare_bust;
+        bust_removed += background(no_bust, u, v);
+      }
     }
   }
   const double iou = either ? double(both) / either : 0.0;
@@ -256,6 +330,16 @@ int Check(const Args& a) {
       "the hair off the bust drawn, %.4f of the empty pixels left as background\n",
       iou, static_cast<long long>(page_px), static_cast<long long>(render_px),
       static_cast<long long>(both), drawn, kept);
+  const double pixels = double(s) * s;
+  const double removed = bare_bust ? double(bust_removed) / bare_bust : 0.0;
+  std::printf(
+      "controls: they changed %.4f of the pixels, R then left %.6f changed; density 10 %% drew "
+      "%lld strands; without the bust %.4f of its pixels show the background\n",
+      changed_by_drag / pixels, changed_by_reset / pixels,
+      static_cast<long long>(std::llround(strands * 0.1)), removed);
+  failures.Check(changed_by_drag > 0.05 * pixels, "orbit, zoom and pan did not change the view");
+  failures.Check(changed_by_reset <= 0.001 * pixels, "R did not bring the front view back");
+  failures.Check(removed >= 0.98, "the bust check box did not take the bust away");
   failures.Check(iou >= min_iou, "silhouette IoU below " + std::to_string(min_iou));
   failures.Check(drawn >= 0.9, "the default view leaves hair pixels as background");
   failures.Check(kept >= 0.98, "the default view draws where there is neither hair nor bust");

@@ -5,11 +5,11 @@
 // "up" perpendicular to the eye line, a skin colour model (a Gaussian in CIE L*a*b*, its farthest
 // quarter dropped, colour_variance_floor added) is fitted on the cheeks under the eyes and the nose
 // (landmark polygons), and on the forehead strip forehead_strip_m above the inner brows when that
-// strip's mean is within forehead_delta_e of the cheeks'; skin = within skin_distance (Mahalanobis).
-// GrabCut seeds: definite background = outside the person or farther than max_hair_reach_m from
-// the head silhouette above the chin (1.5 × below it), the face hull (below), skin within
-// skin_reach_m of the face (forehead, temples, ears), the neck column below the chin, pixels
-// outside the photo; definite hair = non-skin person pixels above the brows by more than
+// strip's mean is within forehead_delta_e of the cheeks'; skin = within skin_distance
+// (Mahalanobis). GrabCut seeds: definite background = outside the person or farther than
+// max_hair_reach_m from the head silhouette above the chin (1.5 × below it), the face hull (below),
+// skin within skin_reach_m of the face (forehead, temples, ears), the neck column below the chin,
+// pixels outside the photo; definite hair = non-skin person pixels above the brows by more than
 // crown_fraction of the brow → person-top distance, eroded by crown_erode_m (side_seeds: also
 // non-skin pixels beside the face); probable hair = the rest of the person above the chin;
 // probable background = the person below the chin and skin-coloured pixels. Outside the person the
@@ -20,10 +20,11 @@
 // hair area, no non-skin crown); see HairMaskOptions. Still wrong on headwear (a cap is hair),
 // foreheads lighter than the cheeks, dark hair against dark clothes (docs/photo.md).
 //
-// Without a person matte (empty `person`): OpenCV GrabCut (iterated graph cuts on colour Gaussian mixtures, Rother et al. 2004),
-// run on the aligned model-space image shrunk to `work_size`², seeded from geometry that the
-// alignment provides — the detected landmarks mapped into model space and the silhouette of the
-// posed bust (its depth map > 0), which lies where the head lies in the photo:
+// Without a person matte (empty `person`): OpenCV GrabCut (iterated graph cuts on colour Gaussian
+// mixtures, Rother et al. 2004), run on the aligned model-space image shrunk to `work_size`²,
+// seeded from geometry that the alignment provides — the detected landmarks mapped into model space
+// and the silhouette of the posed bust (its depth map > 0), which lies where the head lies in the
+// photo:
 //   definite background  the face: convex hull of the jaw (0–16), the eyes and the brows moved
 //                        `brow_drop` of the way down towards the eyes, shrunk by `face_shrink`;
 //                        the front of the neck (below the chin, narrower than the jaw);

@@ -48,8 +48,9 @@
 // the geometry was decoded), data-first-frame-ms (performance.now() when the first frame was
 // complete), data-frame-ms (the time that frame took), data-antialias (multisampling: off where
 // the browser renders WebGL in software), data-frames (frames drawn so far), data-drawn-strands
-// and data-camera (of the last frame: "yaw pitch zoom pan_x pan_y", degrees and metres), data-drawn-pixels (`test`), data-bench-frames, data-bench-median-ms,
-// data-bench-p90-ms, data-bench-mean-ms, data-bench-strands (`bench`).
+// and data-camera (of the last frame: "yaw pitch zoom pan_x pan_y", degrees and metres),
+// data-drawn-pixels (`test`), data-bench-frames, data-bench-median-ms, data-bench-p90-ms,
+// data-bench-mean-ms, data-bench-strands (`bench`).
 #pragma once
 
 #include <Eigen/Core>

@@ -84,6 +84,72 @@ cv::Mat FilledHull(const std::vector<Vector2d>& points, int w) {
   return out;
 }
 
+// Gabor cue: within face_margin_m of the face, above the eyes (height > 0) and below crown_h,
+// drops the "hair" of `hair` (w × w, 255 = hair) whose strand texture (1-iteration orientation
+// confidence of `small_rgb`, averaged over texture_radius_m) is under texture_ratio × its median
+// over `seed` (the crown): bare forehead and temples, whose colour is often close to blond or
+// light brown hair. `metres_per_px` is the work image's pixel size.
+void DropUntexturedNearFace(const HairMaskOptions& options, const cv::Mat& small_rgb,
+                            const cv::Mat& seed, const cv::Mat& face, const cv::Mat& height,
+                            double crown_h, double metres_per_px, cv::Mat* hair) {
+  const int w = small_rgb.rows;
+  Image small_image(w, w, 3);
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w * 3; ++u)
+      small_image.pixels[static_cast<size_t>(v) * w * 3 + u] = small_rgb.ptr<float>(v)[u];
+  OrientOptions texture_options;
+  texture_options.iterations = 1;
+  const OrientationField field = EstimateOrientation(texture_options, small_image);
+  cv::Mat texture(w, w, CV_32F, const_cast<float*>(field.confidence.data()));
+  const int r =
+      std::max(1, static_cast<int>(std::lround(options.texture_radius_m / metres_per_px)));
+  cv::Mat local;
+  cv::blur(texture, local, cv::Size(2 * r + 1, 2 * r + 1));
+  std::vector<float> crown_values;
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u)
+      if (seed.at<uint8_t>(v, u)) crown_values.push_back(local.at<float>(v, u));
+  std::nth_element(crown_values.begin(), crown_values.begin() + crown_values.size() / 2,
+                   crown_values.end());
+  const float reference = crown_values[crown_values.size() / 2];
+  cv::Mat near_face;
+  cv::dilate(face, near_face, Disk(options.face_margin_m / metres_per_px));
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u)
+      if (near_face.at<uint8_t>(v, u) && hair->at<uint8_t>(v, u) && height.at<double>(v, u) > 0 &&
+          height.at<double>(v, u) < crown_h &&
+          local.at<float>(v, u) < options.texture_ratio * reference)
+        hair->at<uint8_t>(v, u) = 0;
+}
+
+// Keeps the 8-connected components of `hair` (w × w, 255 = hair) that touch `seed`, then fills
+// the holes (4-connected, not touching the border) up to max_hole_fraction of the hair's area.
+void KeepSeededComponentsAndFillHoles(const cv::Mat& seed, double max_hole_fraction,
+                                      cv::Mat* hair) {
+  const int w = hair->rows;
+  cv::Mat components;
+  const int count = cv::connectedComponents(*hair, components, 8, CV_32S);
+  std::vector<uint8_t> keep(count, 0);
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u)
+      if (seed.at<uint8_t>(v, u)) keep[components.at<int>(v, u)] = 1;
+  keep[0] = 0;
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u)
+      hair->at<uint8_t>(v, u) =
+          (hair->at<uint8_t>(v, u) && keep[components.at<int>(v, u)]) ? 255 : 0;
+  const int area = cv::countNonZero(*hair);
+  cv::Mat holes, stats, centroids;
+  const int hole_count = cv::connectedComponentsWithStats(255 - *hair, holes, stats, centroids, 4);
+  for (int c = 1; c < hole_count; ++c) {
+    const int x = stats.at<int>(c, cv::CC_STAT_LEFT), y = stats.at<int>(c, cv::CC_STAT_TOP);
+    const int cw = stats.at<int>(c, cv::CC_STAT_WIDTH), ch = stats.at<int>(c, cv::CC_STAT_HEIGHT);
+    const bool border = x == 0 || y == 0 || x + cw == w || y + ch == w;
+    if (!border && stats.at<int>(c, cv::CC_STAT_AREA) <= max_hole_fraction * area)
+      hair->setTo(255, holes == c);
+  }
+}
+
 // The hair mask bounded by the person matte (the header comment's method).
 std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image& aligned,
                                     const std::vector<Vector2d>& aligned_landmarks,
@@ -263,56 +329,10 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
   hair.setTo(0, face | face_skin);
   // Gabor cue (as without the matte): next to the face and above the eyes, below the crown, drop
   // "hair" without the crown's strand texture (bare forehead and temples).
-  if (options.texture_ratio > 0) {
-    Image small_image(w, w, 3);
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w * 3; ++u)
-        small_image.pixels[static_cast<size_t>(v) * w * 3 + u] = small_rgb.ptr<float>(v)[u];
-    OrientOptions texture_options;
-    texture_options.iterations = 1;
-    const OrientationField field = EstimateOrientation(texture_options, small_image);
-    cv::Mat texture(w, w, CV_32F, const_cast<float*>(field.confidence.data()));
-    const int r = std::max(1, static_cast<int>(std::lround(px(options.texture_radius_m))));
-    cv::Mat local;
-    cv::blur(texture, local, cv::Size(2 * r + 1, 2 * r + 1));
-    std::vector<float> crown_values;
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u)
-        if (crown.at<uint8_t>(v, u)) crown_values.push_back(local.at<float>(v, u));
-    std::nth_element(crown_values.begin(), crown_values.begin() + crown_values.size() / 2,
-                     crown_values.end());
-    const float reference = crown_values[crown_values.size() / 2];
-    cv::Mat near;
-    cv::dilate(face, near, Disk(px(options.face_margin_m)));
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u)
-        if (near.at<uint8_t>(v, u) && hair.at<uint8_t>(v, u) && height.at<double>(v, u) > 0 &&
-            height.at<double>(v, u) < crown_h &&
-            local.at<float>(v, u) < options.texture_ratio * reference)
-          hair.at<uint8_t>(v, u) = 0;
-  }
-
+  if (options.texture_ratio > 0)
+    DropUntexturedNearFace(options, small_rgb, crown, face, height, crown_h, mpp, &hair);
   // Components touching the crown, small holes filled.
-  cv::Mat components;
-  const int count = cv::connectedComponents(hair, components, 8, CV_32S);
-  std::vector<uint8_t> keep(count, 0);
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u)
-      if (crown.at<uint8_t>(v, u)) keep[components.at<int>(v, u)] = 1;
-  keep[0] = 0;
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u)
-      hair.at<uint8_t>(v, u) = (hair.at<uint8_t>(v, u) && keep[components.at<int>(v, u)]) ? 255 : 0;
-  const int area = cv::countNonZero(hair);
-  cv::Mat holes, stats, centroids;
-  const int hole_count = cv::connectedComponentsWithStats(255 - hair, holes, stats, centroids, 4);
-  for (int c = 1; c < hole_count; ++c) {
-    const int x = stats.at<int>(c, cv::CC_STAT_LEFT), y = stats.at<int>(c, cv::CC_STAT_TOP);
-    const int cw = stats.at<int>(c, cv::CC_STAT_WIDTH), ch = stats.at<int>(c, cv::CC_STAT_HEIGHT);
-    const bool border = x == 0 || y == 0 || x + cw == w || y + ch == w;
-    if (!border && stats.at<int>(c, cv::CC_STAT_AREA) <= options.max_hole_fraction * area)
-      hair.setTo(255, holes == c);
-  }
+  KeepSeededComponentsAndFillHoles(crown, options.max_hole_fraction, &hair);
   hair.setTo(0, face | ~in_person);
 
   // Doubts.
@@ -540,59 +560,11 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
   // Gabor cue: next to the face and above the eyes, drop "hair" that lacks the strand texture of
   // the crown (bare forehead and temples, whose colour is often close to blond or light brown
   // hair).
-  if (options.texture_ratio > 0) {
-    Image small_image(w, w, 3);
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w * 3; ++u)
-        small_image.pixels[static_cast<size_t>(v) * w * 3 + u] = small_rgb.ptr<float>(v)[u];
-    OrientOptions texture_options;
-    texture_options.iterations = 1;
-    const OrientationField field = EstimateOrientation(texture_options, small_image);
-    cv::Mat texture(w, w, CV_32F, const_cast<float*>(field.confidence.data()));
-    const int r = std::max(1, static_cast<int>(std::lround(px(options.texture_radius_m))));
-    cv::Mat local;
-    cv::blur(texture, local, cv::Size(2 * r + 1, 2 * r + 1));
-    std::vector<float> crown_values;
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u)
-        if (labels.at<uint8_t>(v, u) == cv::GC_FGD) crown_values.push_back(local.at<float>(v, u));
-    std::nth_element(crown_values.begin(), crown_values.begin() + crown_values.size() / 2,
-                     crown_values.end());
-    const float reference = crown_values[crown_values.size() / 2];
-    cv::Mat near_face;
-    cv::dilate(face, near_face, Disk(px(options.face_margin_m)));
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u)
-        if (near_face.at<uint8_t>(v, u) && hair.at<uint8_t>(v, u) && height.at<double>(v, u) > 0 &&
-            height.at<double>(v, u) < crown_h &&
-            local.at<float>(v, u) < options.texture_ratio * reference)
-          hair.at<uint8_t>(v, u) = 0;
-  }
-
-  // Components touching the definite hair.
-  cv::Mat components;
-  const int count = cv::connectedComponents(hair, components, 8, CV_32S);
-  std::vector<uint8_t> keep(count, 0);
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u)
-      if (labels.at<uint8_t>(v, u) == cv::GC_FGD) keep[components.at<int>(v, u)] = 1;
-  keep[0] = 0;
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u) {
-      const int c = components.at<int>(v, u);
-      hair.at<uint8_t>(v, u) = (hair.at<uint8_t>(v, u) && keep[c]) ? 255 : 0;
-    }
-  // Small holes.
-  const int area = cv::countNonZero(hair);
-  cv::Mat holes, stats, centroids;
-  const int hole_count = cv::connectedComponentsWithStats(255 - hair, holes, stats, centroids, 4);
-  for (int c = 1; c < hole_count; ++c) {
-    const int x = stats.at<int>(c, cv::CC_STAT_LEFT), y = stats.at<int>(c, cv::CC_STAT_TOP);
-    const int cw = stats.at<int>(c, cv::CC_STAT_WIDTH), ch = stats.at<int>(c, cv::CC_STAT_HEIGHT);
-    const bool border = x == 0 || y == 0 || x + cw == w || y + ch == w;
-    if (!border && stats.at<int>(c, cv::CC_STAT_AREA) <= options.max_hole_fraction * area)
-      hair.setTo(255, holes == c);
-  }
+  if (options.texture_ratio > 0)
+    DropUntexturedNearFace(options, small_rgb, labels == cv::GC_FGD, face, height, crown_h, mpp,
+                           &hair);
+  // Components touching the definite hair, small holes filled.
+  KeepSeededComponentsAndFillHoles(labels == cv::GC_FGD, options.max_hole_fraction, &hair);
   hair.setTo(0, face);
 
   // Back to S × S: blurred bilinear up-sampling, threshold ½.

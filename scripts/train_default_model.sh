@@ -1,35 +1,53 @@
 #!/usr/bin/env bash
-# The recipe of the shipped default model (models/hairgan-cpu.pt, see models/README.md):
-#   300 procedural hairstyles (seed 2026) → each and its mirror image in 12 random poses at the cpu
-#   preset (7,200 training pairs, split 80/10/10 by hairstyle) → WGAN-GP + content/style training
-#   → test-split metrics. Every step is resumable: run the script again after an interruption and it
-#   continues (complete samples are skipped, training resumes from the newest checkpoint).
+# The recipe of the default model (cpu preset) on the v2 data: 500 procedural hairstyles of today's
+# generator and bust (seed 2027) → each and its mirror image in 12 random poses at the cpu preset
+# (12,000 training pairs, split 80/10/10 by hairstyle), orientation maps with the quadrature
+# estimator, one iteration, the mask filled with σ = 4 px (docs/orient.md) → WGAN-GP + content/style
+# training from scratch → test-split metrics. models/README.md says which recipe the shipped
+# models/hairgan-cpu.pt was trained with.
+#
+# Every step is resumable and runs in pieces: run the script again after an interruption and it
+# continues (complete hairstyles and samples are skipped, shards already merged are kept, training
+# resumes from the newest checkpoint). Data generation runs in 8 shards, each finished before the next.
+#
 # Usage: bash scripts/train_default_model.sh [WORK_DIR] [ITERATIONS] [FINE_TUNE_FROM]
-#   WORK_DIR    where hairstyles, pairs and the run go (default: data/default; about 12 GB)
+#   WORK_DIR    where hairstyles, pairs and the run go (default: data/v2; about 20 GB)
 #   ITERATIONS  total generator steps (default 10000; raise it and rerun to train longer)
-#   FINE_TUNE_FROM  from this step on, train at a third of the paper's learning rates (default 4015,
-#               as the shipped model; its validation IoU wandered 0.59–0.71 at the full rates and
-#               reached 0.76 within 500 fine-tuning steps). Rerun past that step and it resumes at
-#               the lower rates.
-# About 2 h for the data and 1.3 s per step (batch 4) on a 2-core CPU; a GPU trains with
-# HAIRGAN_DEVICE=cuda.
+#   FINE_TUNE_FROM  from this step on, train at a third of the paper's learning rates (default 4000:
+#               at the full rates the v1 run's validation IoU wandered 0.59–0.71 and rose to 0.76
+#               within 500 fine-tuning steps). Rerun past that step and it resumes at the lower rates.
+# Environment: HAIRGAN (binary, default build/hairgan), HAIRGAN_DEVICE (cpu or cuda),
+#   HAIRGAN_COUNT (hairstyles, default 500), HAIRGAN_STAGE (data: stop after the data; all: default).
+# About 1 s per pair (3.3 h for the data) and 1.3 s per step (batch 4) on a 2-core CPU; a GPU trains
+# with HAIRGAN_DEVICE=cuda. Run it at low priority when sharing the machine: nice -n 19 bash ...
 set -euo pipefail
 cd "$(dirname "$0")/.."
-work="${1:-data/default}"
+work="${1:-data/v2}"
 iterations="${2:-10000}"
+fine_tune_from="${3:-4000}"
 hg="${HAIRGAN:-build/hairgan}"
 device="${HAIRGAN_DEVICE:-cpu}"
+count="${HAIRGAN_COUNT:-500}"
+stage="${HAIRGAN_STAGE:-all}"
+shards=8
 [ -x "$hg" ] || { echo "train_default_model: $hg not built; run bash scripts/setup.sh first" >&2; exit 1; }
 mkdir -p "$work"
 
-[ -f "$work/hairstyles/manifest.json" ] || "$hg" hairstyles --count 300 --seed 2026 -o "$work/hairstyles"
-for i in 1 2 3 4; do
-  "$hg" dataset --hairstyles "$work/hairstyles" --preset cpu --poses 12 --seed 2026 -o "$work/pairs" \
-    --shard "$i/4" --previews 24
-done
-"$hg" dataset merge "$work/pairs"
+# The hairstyles (about 10 min; manifest.json is written last, so an interrupted run starts again).
+if [ ! -f "$work/hairstyles/manifest.json" ]; then
+  "$hg" hairstyles --count "$count" --seed 2027 -o "$work/hairstyles"
+fi
 
-fine_tune_from="${3:-4015}"
+if [ ! -f "$work/pairs/manifest.json" ]; then
+  for i in $(seq 1 "$shards"); do
+    "$hg" dataset --hairstyles "$work/hairstyles" --preset cpu --poses 12 --seed 2027 -o "$work/pairs" \
+      --quadrature --mask-fill 4 --min-iterations 1 --max-iterations 1 \
+      --shard "$i/$shards" --previews 24
+  done
+  "$hg" dataset merge "$work/pairs"
+fi
+[ "$stage" = data ] && { echo "train_default_model: data ready in $work/pairs"; exit 0; }
+
 train() {  # train ITERATIONS [extra options]
   local until="$1"; shift
   local resume=()

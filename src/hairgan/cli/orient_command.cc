@@ -10,8 +10,8 @@
 #include "hairgan/cli/commands.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/core/progress.h"
+#include "hairgan/io/maps_io.h"
 #include "hairgan/io/picture_size.h"
 #include "hairgan/io/png.h"
 #include "hairgan/orient/direction.h"
@@ -125,11 +125,7 @@ void RunOrient(OrientArgs& args) {
   WriteLabMaps(args.output, lab);
   WritePng((out / "orientation_view.png").string(), DirectionColorView(filled, mask));
   WritePng((out / "orientation_raw_view.png").string(), OrientationColorView(field, mask));
-  std::vector<uint8_t> bytes(x.data.size());
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    bytes[i] = static_cast<uint8_t>(std::lround(std::clamp(x.data[i], 0.0f, 1.0f) * 255.0f));
-  }
-  WriteNpy((out / "x.npy").string(), {4, h, w}, bytes.data());
+  WriteMapsNpy((out / "x.npy").string(), x);
   progress.Advance();
   progress.Finish();
   size_t hair = 0;

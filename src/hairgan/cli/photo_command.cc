@@ -9,8 +9,8 @@
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/mask_options.h"
 #include "hairgan/core/file_util.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/core/threads.h"
+#include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 #include "hairgan/photo/photo_to_maps.h"
 
@@ -40,7 +40,7 @@ void RunPhoto(const PhotoArgs& args) {
       seeds.pixels[i] = kGrey[r.mask_seeds.labels[i] & 3];
     WritePng(dir + "seeds.png", seeds);
   }
-  WriteNpy(dir + "x.npy", {r.x.channels, r.x.height, r.x.width}, r.x.data.data());
+  WriteMapsNpy(dir + "x.npy", r.x);
   std::printf(
       "%s: %d face(s), largest %.0f px wide; head rotation x %.1f° y %.1f° z %.1f°%s; "
       "landmark rms %.1f mm\n",
@@ -74,7 +74,7 @@ void AddPhotoCommand(CLI::App& app) {
       "Photo -> network input X: face landmarks, alignment to the bust, hair mask, orientation "
       "maps. Writes DIR/aligned.png (model-space S x S), mask.png, person.png (person matte), "
       "overlay.png (directions over the hair; green = detected landmarks, red = bust landmarks), seeds.png (automatic mask's "
-      "GrabCut seeds: black background, white hair, greys probable) and x.npy [4,S,S] float32");
+      "GrabCut seeds: black background, white hair, greys probable) and x.npy [4,S,S] uint8 (X x 255, io/maps_io.h)");
   cmd->add_option("photo", args->photo, "Portrait photo (JPEG, PNG, ...)")->required();
   cmd->add_option("-o,--output", args->output, "Output folder")->required();
   cmd->add_option("--preset", args->options.preset, "Size preset: paper (1024), cpu (512), tiny")

@@ -3,7 +3,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/forward_options.h"
@@ -19,43 +18,6 @@
 #endif
 
 namespace hairgan::cli {
-
-namespace fs = std::filesystem;
-
-namespace {
-
-// X from an x.npy (uint8 ÷ 255 or float32, [4, S, S]).
-Maps ReadMapsNpy(const std::string& path) {
-  const NpyArray a = ReadNpy(path);
-  if (a.shape.size() != 3 || a.shape[0] != 4 || a.shape[1] != a.shape[2]) {
-    throw FormatError(path, -1, "expected maps X of shape [4, S, S]");
-  }
-  if (a.type == NpyType::kInt8) throw FormatError(path, -1, "maps X must be uint8 or float32");
-  Maps x(4, static_cast<int>(a.shape[1]), static_cast<int>(a.shape[2]));
-  x.data = a.ToFloat(1.0f / 255.0f);
-  return x;
-}
-
-// X from x.npy, an orient folder (x.npy) or a lab folder (Ori.png ...), at the model's size.
-Maps ReadNetworkInput(const std::string& input, int size) {
-  std::string npy = input;
-  if (fs::is_directory(input)) {
-    if (fs::exists(fs::path(input) / "Ori.png")) return ReadLabMaps(input, size);
-    npy = (fs::path(input) / "x.npy").string();
-    if (!fs::exists(npy)) {
-      throw InvalidArgument(input +
-                            ": no x.npy (a `hairgan orient` folder) and no Ori.png (a lab folder)");
-    }
-  }
-  Maps x = ReadMapsNpy(npy);
-  if (x.width != size) {
-    throw InvalidArgument(npy + ": maps are " + std::to_string(x.width) + "², the model expects " +
-                          std::to_string(size) + "² (recompute them at that size)");
-  }
-  return x;
-}
-
-}  // namespace
 
 void AddPredictCommand(CLI::App& app) {
   auto model = std::make_shared<std::string>();

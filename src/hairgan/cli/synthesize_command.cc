@@ -9,6 +9,7 @@
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
 #include "hairgan/core/progress.h"
+#include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
 #include "hairgan/render/views.h"
@@ -27,40 +28,6 @@ struct SynthesizeArgs {
   SynthesisOptions options;
 };
 
-// The image maps of DIR: `maps.npy` ([C ≥ 3, S, S], float32 in [0, 1] or uint8 / 255), or the
-// lab's `Ori.png` (R = ch0, G = ch1) with `Conf.png` (grey = ch2).
-Maps ReadMapsDir(const std::string& dir) {
-  namespace fs = std::filesystem;
-  CheckArgument(fs::is_directory(dir),
-                dir + ": --maps must be a folder (with maps.npy, or Ori.png and Conf.png)");
-  const std::string npy = (fs::path(dir) / "maps.npy").string();
-  if (fs::exists(npy)) {
-    const NpyArray array = ReadNpy(npy);
-    if (array.shape.size() != 3 || array.shape[0] < 3 || array.shape[1] != array.shape[2])
-      throw FormatError(npy, -1, "maps must have shape [C >= 3, S, S]");
-    Maps maps(int(array.shape[0]), int(array.shape[1]), int(array.shape[2]));
-    maps.data = array.ToFloat(array.type == NpyType::kUint8 ? 1.0f / 255 : 1.0f / 127);
-    return maps;
-  }
-  const std::string ori = (fs::path(dir) / "Ori.png").string(),
-                    conf = (fs::path(dir) / "Conf.png").string();
-  CheckArgument(fs::exists(ori) && fs::exists(conf),
-                dir + ": no maps.npy, nor Ori.png and Conf.png");
-  const Image o = ReadPng(ori), c = ReadPng(conf);
-  if (o.channels < 3) throw FormatError(ori, -1, "orientation map must be RGB");
-  if (c.width != o.width || c.height != o.height)
-    throw FormatError(conf, -1, "size differs from Ori.png");
-  if (o.width != o.height) throw FormatError(ori, -1, "maps must be square");
-  Maps maps(3, o.height, o.width);
-  for (int v = 0; v < o.height; ++v)
-    for (int u = 0; u < o.width; ++u) {
-      maps.at(0, v, u) = o.at(u, v, 0);
-      maps.at(1, v, u) = o.at(u, v, 1);
-      maps.at(2, v, u) = c.at(u, v, 0);
-    }
-  return maps;
-}
-
 void RunSynthesize(const SynthesizeArgs& args) {
   namespace fs = std::filesystem;
   args.options.Check();
@@ -77,7 +44,7 @@ void RunSynthesize(const SynthesizeArgs& args) {
   const Volume volume = ReadVolumeNpy(args.volume);
   CheckOrientationVolume(volume, args.volume);
   Maps maps;
-  if (!args.maps.empty()) maps = ReadMapsDir(args.maps);
+  if (!args.maps.empty()) maps = ReadOrientationPngs(args.maps);
   const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
   MakeDirectories(args.output);
 
@@ -141,8 +108,8 @@ void AddSynthesizeCommand(CLI::App& app) {
                   "Orientation volume .npy, float32 or int8/127, shape [3, D, H, W]")
       ->required();
   cmd->add_option("--maps", args->maps,
-                  "Folder with the image maps (maps.npy [C, S, S], or Ori.png + Conf.png) to warp "
-                  "the front field");
+                  "Folder with the orientation maps Ori.png + Conf.png (as `hairgan orient` or the "
+                  "lab data write them) to warp the front field");
   cmd->add_option("-o,--output", args->output, "Output folder (created)")->required();
   cmd->add_option("--bust", args->bust_obj,
                   "Bust OBJ in model space (default: the procedural bust)");

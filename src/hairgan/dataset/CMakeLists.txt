@@ -1,8 +1,8 @@
 # dataset: voxelisation of strands into orientation volumes, training poses, sample files and
 # (with the vision layers) training pairs (DESIGN.md §3, §6).
 #
-# The reading side (samples.cc: manifests, sample files) and the voxeliser need only core and bust,
-# so the training-only build (HAIRGAN_WITH_VISION=OFF) keeps them; making pairs needs the
+# The reading side (samples.cc: manifests, sample files) and the voxeliser need only core, io and
+# bust, so the training-only build (HAIRGAN_WITH_VISION=OFF) keeps them; making pairs needs the
 # renderer and the orientation code (orient uses OpenCV), so pairs.cc and dataset_builder.cc are
 # built only when the orient layer is.
 set(HAIRGAN_DATASET_SOURCES
@@ -14,10 +14,10 @@ set(HAIRGAN_DATASET_SOURCES
   voxelize.cc
   voxelize_bust.cc
 )
-set(HAIRGAN_DATASET_LIBS hairgan_core hairgan_bust)
+set(HAIRGAN_DATASET_LIBS hairgan_core hairgan_io hairgan_bust)
 if(TARGET hairgan_orient)
   list(APPEND HAIRGAN_DATASET_SOURCES pairs.cc dataset_builder.cc)
-  list(APPEND HAIRGAN_DATASET_LIBS hairgan_orient hairgan_render hairgan_io)
+  list(APPEND HAIRGAN_DATASET_LIBS hairgan_orient hairgan_render)
 endif()
 add_library(hairgan_dataset ${HAIRGAN_DATASET_SOURCES})
 target_include_directories(hairgan_dataset PUBLIC ${HAIRGAN_SRC})

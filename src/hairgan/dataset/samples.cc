@@ -11,6 +11,7 @@
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/npy.h"
+#include "hairgan/io/maps_io.h"
 
 namespace hairgan {
 
@@ -231,16 +232,12 @@ DatasetManifest MergeManifests(const std::vector<DatasetManifest>& shards) {
 void WriteSample(const std::string& dir, const SampleRecord& r, const Maps& x, const Volume& y) {
   CheckArgument(x.channels == 4 && x.height == x.width, "sample " + r.id + ": X must be [4, S, S]");
   CheckArgument(y.channels == 3, "sample " + r.id + ": Y must be [3, D, H, W]");
-  std::vector<uint8_t> xq(x.data.size());
-  for (size_t i = 0; i < xq.size(); ++i) {
-    xq[i] = static_cast<uint8_t>(std::lround(std::clamp(x.data[i], 0.0f, 1.0f) * 255.0f));
-  }
   const fs::path x_path = fs::path(dir) / r.x_path, y_path = fs::path(dir) / r.y_path;
   MakeDirectories(x_path.parent_path().string());
   MakeDirectories(y_path.parent_path().string());
   // Y first, X last: SampleComplete checks both, so an interrupted write is redone on resume.
   WriteVolumeNpy(y_path.string(), y, /*int8=*/true);
-  WriteNpy(x_path.string(), {4, x.height, x.width}, xq.data());
+  WriteMapsNpy(x_path.string(), x);
 }
 
 bool SampleComplete(const std::string& dir, const SampleRecord& r, int s, int d, int h, int w) {
@@ -255,15 +252,7 @@ bool SampleComplete(const std::string& dir, const SampleRecord& r, int s, int d,
 }
 
 Maps ReadSampleX(const std::string& dir, const SampleRecord& r) {
-  const std::string path = (fs::path(dir) / r.x_path).string();
-  const NpyArray a = ReadNpy(path);
-  if (a.type != NpyType::kUint8 || a.shape.size() != 3 || a.shape[0] != 4 ||
-      a.shape[1] != a.shape[2]) {
-    throw FormatError(path, -1, "sample X must be uint8 [4, S, S]");
-  }
-  Maps x(4, static_cast<int>(a.shape[1]), static_cast<int>(a.shape[2]));
-  x.data = a.ToFloat(1.0f / 255.0f);
-  return x;
+  return ReadMapsNpy((fs::path(dir) / r.x_path).string());
 }
 
 Volume ReadSampleY(const std::string& dir, const SampleRecord& r) {

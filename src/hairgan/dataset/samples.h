@@ -2,6 +2,7 @@
 //
 //   DATA/manifest.json          the dataset manifest (below)
 //   DATA/samples/<id>.x.npy     X, uint8 [4, S, S]: round(255 · maps), DESIGN.md §3 channel order
+//                               (io/maps_io.h, the one x.npy format)
 //   DATA/samples/<id>.y.npy     Y, int8 [3, D, H, W]: round(127 · unit direction), 0 outside hair
 //   DATA/previews/<id>.png      optional previews
 //
@@ -105,7 +106,8 @@ void WriteSample(const std::string& dataset_dir, const SampleRecord& record, con
 // True when both files of the sample exist and have the expected shapes (a resumed run skips it).
 bool SampleComplete(const std::string& dataset_dir, const SampleRecord& record, int image_size,
                     int depth, int height, int width);
-// Reads X as floats in [0, 1] ([4, S, S]) and Y as floats (÷ 127, [3, D, H, W]).
+// Reads X as floats in [0, 1] ([4, S, S], io/maps_io.h ReadMapsNpy) and Y as floats (÷ 127,
+// [3, D, H, W]).
 Maps ReadSampleX(const std::string& dataset_dir, const SampleRecord& record);
 Volume ReadSampleY(const std::string& dataset_dir, const SampleRecord& record);
 

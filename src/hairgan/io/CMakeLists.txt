@@ -1,6 +1,7 @@
 add_library(hairgan_io
   cyhair.cc
   hair_stats.cc
+  maps_io.cc
   picture_size.cc
   png.cc
   strand_export.cc
@@ -11,7 +12,7 @@ target_include_directories(hairgan_io PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_io PUBLIC hairgan_core PRIVATE PNG::PNG)
 
 hairgan_add_test(hairgan_io_test
-  SOURCES png_test.cc strand_io_test.cc strand_fuzz_test.cc
+  SOURCES maps_io_test.cc png_test.cc strand_io_test.cc strand_fuzz_test.cc
   LIBS hairgan_io)
 
 if(HAIRGAN_BUILD_BENCH)

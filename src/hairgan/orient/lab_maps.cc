@@ -8,6 +8,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
+#include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 
 namespace hairgan {
@@ -101,6 +102,25 @@ Maps ReadLabMaps(const std::string& folder, int size) {
     }
   }
   return maps;
+}
+
+Maps ReadNetworkInput(const std::string& input, int size) {
+  namespace fs = std::filesystem;
+  std::string npy = input;
+  if (fs::is_directory(input)) {
+    if (fs::exists(fs::path(input) / "Ori.png")) return ReadLabMaps(input, size);
+    npy = (fs::path(input) / "x.npy").string();
+    if (!fs::exists(npy)) {
+      throw InvalidArgument(input +
+                            ": no x.npy (a `hairgan orient` folder) and no Ori.png (a lab folder)");
+    }
+  }
+  Maps x = ReadMapsNpy(npy);
+  if (x.width != size) {
+    throw InvalidArgument(npy + ": maps are " + std::to_string(x.width) + "², the model expects " +
+                          std::to_string(size) + "² (recompute them at that size)");
+  }
+  return x;
 }
 
 void WriteLabMaps(const std::string& folder, const Maps& maps) {

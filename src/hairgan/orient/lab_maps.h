@@ -48,4 +48,12 @@ Maps ReadLabMaps(const std::string& folder, int size = 0);
 // latter only with 4 channels), 8-bit, each written atomically. The folder is created if needed.
 void WriteLabMaps(const std::string& folder, const Maps& maps);
 
+// The network input X of one image at the model's size, from any of the places hairgan and the lab
+// keep it: an x.npy file (io/maps_io.h ReadMapsNpy: uint8 or float32 [4, S, S]), a folder holding
+// x.npy (written by `hairgan orient`, `photo` or `reconstruct`), or a lab folder (Ori.png,
+// Conf.png, Depth.png; ReadLabMaps resizes it to `size`). A folder with Ori.png is read as a lab
+// folder. Throws InvalidArgument for a folder with neither or an x.npy of another size than `size`,
+// and the readers' IoError / FormatError.
+Maps ReadNetworkInput(const std::string& input, int size);
+
 }  // namespace hairgan

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/random.h"
+#include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 #include "hairgan/orient/direction.h"
 
@@ -138,6 +140,41 @@ TEST(LabMaps, MissingOrMismatchedFilesAreNamed) {
   }
   EXPECT_THROW(WriteLabMaps(folder, Maps(2, 4, 4)), InvalidArgument);
   std::filesystem::remove_all(folder);
+}
+
+// The three places X is read from: an x.npy, a folder with x.npy, a lab folder (resized).
+TEST(LabMaps, NetworkInputFromFileFolderOrLabFolder) {
+  const std::string folder = TempFolder("hairgan_network_input");
+  std::filesystem::create_directories(folder);
+  Rng rng(4);
+  const Maps x = RandomMaps(16, rng);
+  WriteMapsNpy(folder + "/x.npy", x);
+  const Maps from_file = ReadNetworkInput(folder + "/x.npy", 16);
+  const Maps from_folder = ReadNetworkInput(folder, 16);
+  ASSERT_EQ(from_file.data.size(), x.data.size());
+  EXPECT_EQ(from_folder.data, from_file.data);
+  double worst = 0;
+  for (size_t i = 0; i < x.data.size(); ++i)
+    worst = std::max(worst, std::abs(double(from_file.data[i]) - x.data[i]));
+  EXPECT_LE(worst, 0.5 / 255 + 1e-6);  // uint8 on disk
+  try {
+    ReadNetworkInput(folder, 32);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("the model expects 32"), std::string::npos) << e.what();
+  }
+  // A lab folder wins over x.npy and is resized to the asked size.
+  WriteLabMaps(folder, RandomMaps(32, rng));
+  const Maps lab = ReadNetworkInput(folder, 16);
+  EXPECT_EQ(lab.channels, 4);
+  EXPECT_EQ(lab.width, 16);
+  EXPECT_NE(lab.data, from_folder.data);
+  // A folder with neither.
+  const std::string empty = TempFolder("hairgan_network_input_empty");
+  std::filesystem::create_directories(empty);
+  EXPECT_THROW(ReadNetworkInput(empty, 16), InvalidArgument);
+  std::filesystem::remove_all(folder);
+  std::filesystem::remove_all(empty);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
 #include "hairgan/core/threads.h"
+#include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
 #include "hairgan/net/inference.h"
@@ -346,13 +347,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     if (options.write_vdb) WriteVolumeVdb(path("volume.vdb"), r.volume);
 #endif
     const int s = r.photo.x.width;
-    {
-      std::vector<uint8_t> bytes(r.photo.x.data.size());
-      for (size_t i = 0; i < bytes.size(); ++i)
-        bytes[i] =
-            static_cast<uint8_t>(std::lround(std::clamp(r.photo.x.data[i], 0.0f, 1.0f) * 255));
-      WriteNpy(path("x.npy"), {4, s, s}, bytes.data());
-    }
+    WriteMapsNpy(path("x.npy"), r.photo.x);
     WritePng(path("aligned.png"), r.photo.aligned);
     WriteAlignedMaskPng(path("mask.png"), r.photo.mask, s);
     if (!r.photo.person.pixels.empty()) WritePng(path("person.png"), r.photo.person);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +28,51 @@ TEST(Png, RoundTripEveryChannelCount) {
     ASSERT_EQ(back.channels, c);
     EXPECT_EQ(back.pixels, image.pixels) << c << " channels";
   }
+  std::remove(path.c_str());
+}
+
+TEST(Png, SamplesAreClampedAndRoundedHalfAwayFromZero) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "hairgan_png_round.png").string();
+  // Every byte value k, just below and at the half-way points (k + 0.5) / 255, and out-of-range
+  // or non-finite samples.
+  std::vector<float> samples;
+  for (int k = 0; k < 256; ++k) {
+    const float half = (k + 0.5f) / 255.0f;
+    samples.insert(samples.end(),
+                   {k / 255.0f, std::nextafter(half, 0.0f), half, std::nextafter(half, 1.0f)});
+  }
+  samples.insert(samples.end(), {-0.25f, 1.5f, std::nanf(""), INFINITY, -INFINITY, 0.0f});
+  Image image(static_cast<int>(samples.size()), 1, 1);
+  image.pixels = samples;
+  WritePng(path, image);
+  const Image back = ReadPng(path);
+  ASSERT_EQ(back.pixels.size(), samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const float v = std::isfinite(samples[i]) ? std::clamp(samples[i], 0.0f, 1.0f) : 0.0f;
+    EXPECT_EQ(back.pixels[i] * 255.0f, static_cast<float>(std::lround(v * 255.0f)))
+        << "sample " << i << " = " << samples[i];
+  }
+  std::remove(path.c_str());
+}
+
+TEST(Png, LargeNoisyPictureRoundTrips) {
+  // Many deflate blocks and every filter input: a 700 x 300 RGB picture of noise and gradients.
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "hairgan_png_large.png").string();
+  Image image(700, 300, 3);
+  uint32_t state = 12345;
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    state = state * 1664525u + 1013904223u;
+    image.pixels[i] = (i % 3 == 0 ? (state >> 24) : (i / 3 % 700) * 255 / 699) / 255.0f;
+  }
+  WritePng(path, image);
+  EXPECT_EQ(ReadPng(path).pixels, image.pixels);
+  // The chunk after IHDR says the samples are sRGB (rendering intent 0, perceptual).
+  const std::vector<uint8_t> bytes = ReadFileBytes(path);
+  ASSERT_GT(bytes.size(), 46u);
+  EXPECT_EQ(std::string(bytes.begin() + 37, bytes.begin() + 41), "sRGB");
+  EXPECT_EQ(bytes[41], 0);
   std::remove(path.c_str());
 }
 

@@ -1,5 +1,5 @@
 # render: strand rasteriser, views, contact sheets (DESIGN.md §2 camera).
-add_library(hairgan_render render.cc render_bust.cc views.cc contact_sheet.cc)
+add_library(hairgan_render render.cc bust_raster.cc random_appearance.cc views.cc contact_sheet.cc)
 target_include_directories(hairgan_render PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_render PUBLIC hairgan_core hairgan_bust)
 

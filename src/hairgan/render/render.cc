@@ -1,8 +1,10 @@
+// The strand rasteriser (render.h): strand segments cut into pieces, binned into tiles, sorted by
+// depth and composited with exact strip coverage over the bust pass (bust_raster.h). The random
+// appearance of training renders is in random_appearance.cc.
 #include "hairgan/render/render.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -11,13 +13,17 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/threads.h"
+#include "hairgan/render/bust_raster.h"
 
 namespace hairgan {
 
 namespace {
 
+using render_internal::BustLayer;
+using render_internal::kNoDepth;
+using render_internal::RasteriseBust;
+
 constexpr int kTile = 32;  // hair pass works on kTile × kTile pixel tiles
-constexpr float kNoDepth = -std::numeric_limits<float>::infinity();
 
 // One projected piece of a strand segment (32 bytes: a 10k × 100 model makes ~1M of them).
 struct Piece {
@@ -126,95 +132,6 @@ struct HairShading {
     return c;
   }
 };
-
-// The bust pass: front-most bust depth and interpolated normal per pixel (empty without a mesh).
-struct BustLayer {
-  std::vector<float> z;        // S·S, kNoDepth where the bust is not seen
-  std::vector<float> normals;  // S·S·3, unnormalised
-  bool Seen(size_t i) const { return !z.empty() && z[i] != kNoDepth; }
-};
-
-BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
-  const int s = o.size;
-  const size_t n_pixels = static_cast<size_t>(s) * s;
-  BustLayer layer;
-  const ImageCamera camera(s);
-  if (mesh != nullptr && !mesh->faces.empty()) {
-    layer.z.assign(n_pixels, kNoDepth);
-    layer.normals.assign(n_pixels * 3, 0.0f);
-    std::vector<float>& normals = layer.normals;
-    const size_t nv = mesh->vertices.size();
-    std::vector<Eigen::Vector3f> projected(nv);
-    std::vector<Eigen::Vector3f> vertex_normals(nv, Eigen::Vector3f::Zero());
-    for (size_t i = 0; i < nv; ++i) {
-      const Eigen::Vector3d p = mesh->vertices[i].cast<double>();
-      const Eigen::Vector2d uv = camera.PointToPixel(p);
-      projected[i] = {static_cast<float>(uv.x()), static_cast<float>(uv.y()),
-                      static_cast<float>(p.z())};
-    }
-    for (const Eigen::Vector3i& f : mesh->faces) {
-      for (int k = 0; k < 3; ++k) {
-        CheckArgument(f[k] >= 0 && static_cast<size_t>(f[k]) < nv,
-                      "bust mesh face refers to vertex " + std::to_string(f[k]) + " of " +
-                          std::to_string(nv));
-      }
-      const Eigen::Vector3f a = mesh->vertices[f[0]], b = mesh->vertices[f[1]],
-                            c = mesh->vertices[f[2]];
-      const Eigen::Vector3f area_normal = (b - a).cross(c - a);  // length = 2 · area
-      for (int k = 0; k < 3; ++k) vertex_normals[f[k]] += area_normal;
-    }
-    for (Eigen::Vector3f& n : vertex_normals) {
-      if (n.squaredNorm() > 0) n.normalize();
-    }
-    // Row bands rasterised in parallel; every band scans all triangles (cheap bbox rejection).
-    constexpr int kBand = 16;
-    const int bands = (s + kBand - 1) / kBand;
-    ParallelFor(0, bands, [&](int64_t band) {
-      const int row0 = static_cast<int>(band) * kBand;
-      const int row1 = std::min(s, row0 + kBand);  // exclusive
-      for (const Eigen::Vector3i& f : mesh->faces) {
-        const Eigen::Vector3f& a = projected[f[0]];
-        const Eigen::Vector3f& b = projected[f[1]];
-        const Eigen::Vector3f& c = projected[f[2]];
-        const float vmin = std::min({a.y(), b.y(), c.y()});
-        const float vmax = std::max({a.y(), b.y(), c.y()});
-        // Pixel row v is covered when its centre v + 0.5 lies in [vmin, vmax].
-        const int y0 = std::max(row0, static_cast<int>(std::ceil(vmin - 0.5f)));
-        const int y1 = std::min(row1 - 1, static_cast<int>(std::floor(vmax - 0.5f)));
-        if (y0 > y1) continue;
-        const float umin = std::min({a.x(), b.x(), c.x()});
-        const float umax = std::max({a.x(), b.x(), c.x()});
-        const int x0 = std::max(0, static_cast<int>(std::ceil(umin - 0.5f)));
-        const int x1 = std::min(s - 1, static_cast<int>(std::floor(umax - 0.5f)));
-        if (x0 > x1) continue;
-        const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-        if (std::abs(area) < 1e-12f) continue;
-        const float inv_area = 1.0f / area;
-        for (int y = y0; y <= y1; ++y) {
-          const float py = y + 0.5f;
-          for (int x = x0; x <= x1; ++x) {
-            const float px = x + 0.5f;
-            // Barycentric weights (sign-normalised so both windings work).
-            const float w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv_area;
-            const float w1 = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) * inv_area;
-            const float w2 = 1.0f - w0 - w1;
-            if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-            const float z = w0 * a.z() + w1 * b.z() + w2 * c.z();
-            const size_t i = static_cast<size_t>(y) * s + x;
-            if (z <= layer.z[i]) continue;
-            layer.z[i] = z;
-            const Eigen::Vector3f n =
-                w0 * vertex_normals[f[0]] + w1 * vertex_normals[f[1]] + w2 * vertex_normals[f[2]];
-            normals[i * 3 + 0] = n.x();
-            normals[i * 3 + 1] = n.y();
-            normals[i * 3 + 2] = n.z();
-          }
-        }
-      }
-    });
-  }
-  return layer;
-}
 
 // Projected pieces of all strands, in strand order (deterministic).
 UninitializedArray<Piece> MakePieces(const RenderOptions& o, const HairModel& hair) {
@@ -681,93 +598,10 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair) 
   return RenderStrands(options, hair, static_cast<const TriangleMesh*>(nullptr));
 }
 
-// ---- Random appearance ---------------------------------------------------------------------
-
-namespace {
-
-struct ShadeSpec {
-  HairShade shade;
-  const char* name;
-  double probability;
-  Eigen::Vector3f center;  // sRGB
-  double spread;           // relative brightness std-dev
-};
-
-// Typical sRGB hair colours, loosely after measured hair reflectance charts (e.g. the
-// Fischer–Saller scale): black and dark brown dominate worldwide, then browns, blond, red, grey.
-const ShadeSpec kShades[] = {
-    {HairShade::kBlack, "black", 0.30, {0.06f, 0.05f, 0.05f}, 0.25},
-    {HairShade::kDarkBrown, "dark brown", 0.25, {0.17f, 0.11f, 0.07f}, 0.20},
-    {HairShade::kBrown, "brown", 0.16, {0.33f, 0.21f, 0.12f}, 0.15},
-    {HairShade::kLightBrown, "light brown", 0.09, {0.50f, 0.36f, 0.22f}, 0.12},
-    {HairShade::kBlond, "blond", 0.08, {0.78f, 0.64f, 0.42f}, 0.10},
-    {HairShade::kRed, "red", 0.05, {0.55f, 0.22f, 0.10f}, 0.15},
-    {HairShade::kGrey, "grey", 0.07, {0.66f, 0.65f, 0.63f}, 0.15},
-};
-
-const ShadeSpec& Spec(HairShade shade) {
-  for (const ShadeSpec& s : kShades) {
-    if (s.shade == shade) return s;
-  }
-  throw InvalidArgument("unknown hair shade " + std::to_string(static_cast<int>(shade)));
-}
-
-}  // namespace
-
-std::string HairShadeName(HairShade shade) { return Spec(shade).name; }
-
-HairShade RandomHairShade(Rng& rng) {
-  double u = rng.Uniform();
-  for (const ShadeSpec& s : kShades) {
-    if (u < s.probability) return s.shade;
-    u -= s.probability;
-  }
-  return kShades[0].shade;  // rounding: probabilities sum to 1
-}
-
-Eigen::Vector3f RandomHairColor(HairShade shade, Rng& rng) {
-  const ShadeSpec& spec = Spec(shade);
-  const double brightness = std::clamp(1.0 + spec.spread * rng.Normal(), 0.5, 1.5);
-  Eigen::Vector3f c;
-  for (int i = 0; i < 3; ++i) {
-    const double tint = 1.0 + 0.04 * rng.Normal();  // small hue variation per channel
-    c[i] = static_cast<float>(std::clamp(spec.center[i] * brightness * tint, 0.0, 1.0));
-  }
-  return c;
-}
-
-RenderOptions RandomRenderOptions(Rng& rng, const RenderOptions& base) {
-  RenderOptions o = base;
-  const HairShade shade = RandomHairShade(rng);
-  o.hair_color = RandomHairColor(shade, rng);
-  const double azimuth = rng.Uniform(-70.0, 70.0) * M_PI / 180.0;    // about +y, 0 = camera
-  const double elevation = rng.Uniform(-10.0, 65.0) * M_PI / 180.0;  // above the horizon
-  o.light_direction = {std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
-                       std::cos(elevation) * std::cos(azimuth)};
-  o.ambient = rng.Uniform(0.12, 0.35);
-  o.diffuse = rng.Uniform(0.55, 0.95);
-  // Dark hair shows relatively stronger highlights; keep them visible but not blown out.
-  o.specular_strength = rng.Uniform(0.05, 0.45);
-  o.specular_exponent = std::exp(rng.Uniform(std::log(80.0), std::log(600.0)));
-  o.specular_shift = rng.Uniform(-0.10, 0.15);
-  o.secondary_strength = rng.Bernoulli(0.7) ? rng.Uniform(0.05, 0.4) : 0.0;
-  o.secondary_exponent = rng.Uniform(8.0, 40.0);
-  o.secondary_shift = rng.Uniform(-0.25, -0.05);
-  o.strand_jitter = rng.Uniform(0.05, 0.25);
-  o.root_darkening = rng.Uniform(0.1, 0.5);
-  o.depth_darkening = rng.Uniform(0.3, 0.8);
-  o.depth_darkening_scale = rng.Uniform(0.008, 0.03);
-  o.strand_seed = rng.NextU64();
-  // Skin from light to dark (sRGB), with small variation.
-  const double tone = rng.Uniform();
-  const Eigen::Vector3f light_skin(0.92f, 0.76f, 0.66f), dark_skin(0.36f, 0.24f, 0.18f);
-  o.skin_color = (light_skin + static_cast<float>(tone) * (dark_skin - light_skin));
-  // Backgrounds: a grey level with a small tint.
-  const double grey = rng.Uniform(0.05, 0.9);
-  for (int i = 0; i < 3; ++i) {
-    o.background[i] = static_cast<float>(std::clamp(grey + rng.Uniform(-0.05, 0.05), 0.0, 1.0));
-  }
-  return o;
+RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair, const Bust* bust) {
+  if (bust == nullptr) return RenderStrands(options, hair);
+  const TriangleMesh mesh = bust->Mesh();
+  return RenderStrands(options, hair, &mesh);
 }
 
 }  // namespace hairgan

@@ -124,7 +124,8 @@ RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair, 
 // Hair only, no bust.
 RenderResult RenderStrands(const RenderOptions& options, const HairModel& hair);
 
-// Hair colours of RandomRenderOptions, with their probabilities (see render.cc for the table).
+// Hair colours of RandomRenderOptions, with their probabilities (random_appearance.cc holds the
+// table).
 enum class HairShade { kBlack, kDarkBrown, kBrown, kLightBrown, kBlond, kRed, kGrey };
 std::string HairShadeName(HairShade shade);
 // A random sRGB hair colour of one shade (jittered around the shade's centre).

@@ -99,4 +99,12 @@ std::vector<RenderResult> RenderViews(const RenderOptions& options, const HairMo
   return results;
 }
 
+std::vector<RenderResult> RenderViews(const RenderOptions& options, const HairModel& hair,
+                                      const Bust* bust, const std::vector<View>& views) {
+  if (bust == nullptr)
+    return RenderViews(options, hair, static_cast<const TriangleMesh*>(nullptr), views);
+  const TriangleMesh mesh = bust->Mesh();
+  return RenderViews(options, hair, &mesh, views);
+}
+
 }  // namespace hairgan

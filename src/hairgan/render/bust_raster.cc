@@ -3,6 +3,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/errors.h"
@@ -31,9 +34,9 @@ BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
     }
     for (const Eigen::Vector3i& f : mesh->faces) {
       for (int k = 0; k < 3; ++k) {
-        CheckArgument(f[k] >= 0 && static_cast<size_t>(f[k]) < nv,
-                      "bust mesh face refers to vertex " + std::to_string(f[k]) + " of " +
-                          std::to_string(nv));
+        if (f[k] < 0 || static_cast<size_t>(f[k]) >= nv)  // (the message only when it fails)
+          throw InvalidArgument("bust mesh face refers to vertex " + std::to_string(f[k]) + " of " +
+                                std::to_string(nv));
       }
       const Eigen::Vector3f a = mesh->vertices[f[0]], b = mesh->vertices[f[1]],
                             c = mesh->vertices[f[2]];
@@ -43,13 +46,36 @@ BustLayer RasteriseBust(const RenderOptions& o, const TriangleMesh* mesh) {
     for (Eigen::Vector3f& n : vertex_normals) {
       if (n.squaredNorm() > 0) n.normalize();
     }
-    // Row bands rasterised in parallel; every band scans all triangles (cheap bbox rejection).
+    // Row bands rasterised in parallel, each over the triangles whose pixel rows reach it, in mesh
+    // order (so ties resolve as in one pass over the whole mesh).
     constexpr int kBand = 16;
     const int bands = (s + kBand - 1) / kBand;
+    std::vector<std::pair<int, int>> face_bands(mesh->faces.size(), {0, -1});  // first, last
+    std::vector<int64_t> band_start(bands + 1, 0);
+    for (size_t i = 0; i < mesh->faces.size(); ++i) {
+      const Eigen::Vector3i& f = mesh->faces[i];
+      const float vmin = std::min({projected[f[0]].y(), projected[f[1]].y(), projected[f[2]].y()});
+      const float vmax = std::max({projected[f[0]].y(), projected[f[1]].y(), projected[f[2]].y()});
+      // Pixel row v is covered when its centre v + 0.5 lies in [vmin, vmax].
+      const int y0 = std::max(0, static_cast<int>(std::ceil(vmin - 0.5f)));
+      const int y1 = std::min(s - 1, static_cast<int>(std::floor(vmax - 0.5f)));
+      if (!(y0 <= y1)) continue;
+      face_bands[i] = {y0 / kBand, y1 / kBand};
+      for (int b = y0 / kBand; b <= y1 / kBand; ++b) ++band_start[b + 1];
+    }
+    for (int b = 0; b < bands; ++b) band_start[b + 1] += band_start[b];
+    std::vector<uint32_t> band_faces(static_cast<size_t>(band_start[bands]));
+    {
+      std::vector<int64_t> next(band_start.begin(), band_start.end() - 1);
+      for (size_t i = 0; i < mesh->faces.size(); ++i)
+        for (int b = face_bands[i].first; b <= face_bands[i].second; ++b)
+          band_faces[next[b]++] = static_cast<uint32_t>(i);
+    }
     ParallelFor(0, bands, [&](int64_t band) {
       const int row0 = static_cast<int>(band) * kBand;
       const int row1 = std::min(s, row0 + kBand);  // exclusive
-      for (const Eigen::Vector3i& f : mesh->faces) {
+      for (int64_t k = band_start[band]; k < band_start[band + 1]; ++k) {
+        const Eigen::Vector3i& f = mesh->faces[band_faces[k]];
         const Eigen::Vector3f& a = projected[f[0]];
         const Eigen::Vector3f& b = projected[f[1]];
         const Eigen::Vector3f& c = projected[f[2]];

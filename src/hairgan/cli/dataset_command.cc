@@ -3,6 +3,7 @@
 #include <string>
 
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/orient_options.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/progress.h"
 #include "hairgan/dataset/dataset_builder.h"
@@ -70,14 +71,9 @@ void AddDatasetCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-iterations", o->pair.max_orient_iterations, "Most orientation iterations")
       ->capture_default_str();
-  cmd->add_flag("--quadrature", o->pair.orient.quadrature,
-                "Phase-invariant Gabor energy (hairgan orient --quadrature); use with "
-                "--min-iterations 1 --max-iterations 1. Recorded in the manifest and, by training, "
-                "in the model, so reconstruct orients photos the same way");
-  cmd->add_option("--mask-fill", o->pair.orient.mask_fill_sigma,
-                  "Fill outside the hair mask before orienting (hairgan orient --mask-fill), "
-                  "sigma in pixels; 0 = off. Recorded like --quadrature")
-      ->capture_default_str();
+  AddOrientMethodOptions(cmd, &o->pair.orient, "--min-iterations 1 --max-iterations 1",
+                         "Recorded in the manifest and, by training, in the model, so reconstruct "
+                         "orients photos the same way");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
 
   auto merge_dir = std::make_shared<std::string>();

@@ -8,6 +8,7 @@
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/mask_options.h"
+#include "hairgan/cli/orient_options.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/io/maps_io.h"
@@ -90,13 +91,9 @@ void AddPhotoCommand(CLI::App& app) {
   cmd->add_option("--orient-iterations", args->options.orient.iterations,
                   "Orientation iterations with confidence feedback, 1..10")
       ->default_val(OrientOptions{}.iterations);
-  cmd->add_flag("--quadrature", args->options.orient.quadrature,
-                "Phase-invariant Gabor energy (hairgan orient --quadrature), for a model whose data "
-                "were made with hairgan dataset --quadrature (use --orient-iterations 1)");
-  cmd->add_option("--mask-fill", args->options.orient.mask_fill_sigma,
-                  "Fill outside the hair mask before orienting, sigma in pixels (hairgan orient "
-                  "--mask-fill); 0 = off, as the shipped model's data")
-      ->default_val(OrientOptions{}.mask_fill_sigma);
+  AddOrientMethodOptions(cmd, &args->options.orient, "--orient-iterations 1",
+                         "Give what the model's training data used (hairgan dataset --quadrature, "
+                         "--mask-fill; reconstruct reads it from the model)");
   cmd->add_option("--grabcut-size", args->options.mask.work_size,
                   "Resolution of the automatic mask's GrabCut, pixels, 64..1024")
       ->default_val(HairMaskOptions{}.work_size);

@@ -4,8 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <map>
-#include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/errors.h"
@@ -49,6 +49,16 @@ Eigen::Vector3i Quantise(const Eigen::Vector3f& p, const Eigen::Vector3d& origin
   return q;
 }
 
+// Hash of a small integer array (cube or sorted face keys of ClusterMeshVertices).
+struct ArrayHash {
+  template <typename T, size_t N>
+  size_t operator()(const std::array<T, N>& a) const {
+    uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (const T v : a) h = (h ^ static_cast<uint64_t>(v)) * 0xFF51AFD7ED558CCDull;
+    return static_cast<size_t>(h ^ (h >> 32));
+  }
+};
+
 bool Finite(const Eigen::Vector3f& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
 }
@@ -65,14 +75,15 @@ ViewerGeometry EncodeViewerGeometry(const HairModel& hair, const TriangleMesh* b
   for (size_t s = 0; s < hair.strands.size(); ++s) {
     if (hair.strands[s].size() < 2) continue;
     for (const Eigen::Vector3f& p : hair.strands[s]) {
-      CheckArgument(Finite(p), "strand " + std::to_string(s) + " has a non-finite point");
+      if (!Finite(p))  // (messages are built only when a check fails)
+        throw InvalidArgument("strand " + std::to_string(s) + " has a non-finite point");
       reach = std::max(reach, (p.cast<double>() - g.origin).cwiseAbs().maxCoeff());
     }
   }
   if (bust_mesh) {
     for (size_t v = 0; v < bust_mesh->vertices.size(); ++v) {
-      CheckArgument(Finite(bust_mesh->vertices[v]),
-                    "bust vertex " + std::to_string(v) + " is not finite");
+      if (!Finite(bust_mesh->vertices[v]))
+        throw InvalidArgument("bust vertex " + std::to_string(v) + " is not finite");
       reach =
           std::max(reach, (bust_mesh->vertices[v].cast<double>() - g.origin).cwiseAbs().maxCoeff());
     }
@@ -144,9 +155,9 @@ ViewerGeometry EncodeViewerGeometry(const HairModel& hair, const TriangleMesh* b
     for (size_t f = 0; f < bust_mesh->faces.size(); ++f) {
       for (int a = 0; a < 3; ++a) {
         const int index = bust_mesh->faces[f][a];
-        CheckArgument(index >= 0 && index < g.bust_vertices,
-                      "bust face " + std::to_string(f) + " has vertex index " +
-                          std::to_string(index) + " out of range");
+        if (index < 0 || index >= g.bust_vertices)
+          throw InvalidArgument("bust face " + std::to_string(f) + " has vertex index " +
+                                std::to_string(index) + " out of range");
         if (g.index_bytes == 2)
           w.Put<uint16_t>(static_cast<uint16_t>(index));
         else
@@ -246,13 +257,14 @@ TriangleMesh DecodeViewerBust(const ViewerGeometry& g) {
 
 TriangleMesh ClusterMeshVertices(const TriangleMesh& mesh, double cell) {
   CheckArgument(cell > 0 && std::isfinite(cell), "mesh cluster cell must be > 0 m");
-  std::map<std::array<int64_t, 3>, int> cluster_of_cube;
+  std::unordered_map<std::array<int64_t, 3>, int, ArrayHash> cluster_of_cube;
+  cluster_of_cube.reserve(mesh.vertices.size());
   std::vector<int> cluster(mesh.vertices.size());
   std::vector<Eigen::Vector3d> sum;
   std::vector<int> members;
   for (size_t v = 0; v < mesh.vertices.size(); ++v) {
     const Eigen::Vector3f& p = mesh.vertices[v];
-    CheckArgument(Finite(p), "mesh vertex " + std::to_string(v) + " is not finite");
+    if (!Finite(p)) throw InvalidArgument("mesh vertex " + std::to_string(v) + " is not finite");
     std::array<int64_t, 3> cube;
     for (int a = 0; a < 3; ++a) cube[a] = static_cast<int64_t>(std::floor(p[a] / cell));
     const auto [it, added] = cluster_of_cube.emplace(cube, static_cast<int>(sum.size()));
@@ -267,12 +279,13 @@ TriangleMesh ClusterMeshVertices(const TriangleMesh& mesh, double cell) {
   TriangleMesh out;
   // Clusters renumbered in the order faces first use them, so only used vertices remain.
   std::vector<int> index(sum.size(), -1);
-  std::set<std::array<int, 3>> seen;
+  std::unordered_set<std::array<int, 3>, ArrayHash> seen;
+  seen.reserve(mesh.faces.size());
   for (const Eigen::Vector3i& f : mesh.faces) {
     std::array<int, 3> c;
     for (int a = 0; a < 3; ++a) {
-      CheckArgument(f[a] >= 0 && static_cast<size_t>(f[a]) < mesh.vertices.size(),
-                    "mesh face index " + std::to_string(f[a]) + " out of range");
+      if (f[a] < 0 || static_cast<size_t>(f[a]) >= mesh.vertices.size())
+        throw InvalidArgument("mesh face index " + std::to_string(f[a]) + " out of range");
       c[a] = cluster[f[a]];
     }
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;

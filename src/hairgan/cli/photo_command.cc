@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/mask_options.h"
 #include "hairgan/cli/orient_options.h"
@@ -24,7 +25,7 @@ struct PhotoArgs {
 };
 
 void RunPhoto(const PhotoArgs& args) {
-  const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
+  const Bust bust = LoadBust(args.bust_obj);
   const PhotoResult r = PhotoToMaps(args.options, args.photo, bust);
   MakeDirectories(args.output);
   const std::string dir = args.output + "/";
@@ -81,7 +82,7 @@ void AddPhotoCommand(CLI::App& app) {
   cmd->add_option("--preset", args->options.preset, "Size preset: paper (1024), cpu (512), tiny")
       ->default_val("cpu");
   AddUserMaskOptions(cmd, &args->options);
-  cmd->add_option("--bust", args->bust_obj, "Bust OBJ in model space (default: procedural bust)");
+  AddBustOption(cmd, &args->bust_obj);
   cmd->add_option("--predictor", args->options.face.predictor_path,
                   "dlib 68-landmark shape predictor file")
       ->default_val(FaceOptions{}.predictor_path);

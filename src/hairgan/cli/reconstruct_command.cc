@@ -1,12 +1,13 @@
 // hairgan reconstruct: photo → 3D strand hair (pipeline/reconstruct.h), the main job.
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/forward_options.h"
 #include "hairgan/cli/mask_options.h"
+#include "hairgan/cli/strand_options.h"
 #include "hairgan/cli/synthesis_options.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/progress.h"
@@ -23,14 +24,10 @@ struct ReconstructArgs {
 };
 
 void RunReconstruct(ReconstructArgs& args) {
-  args.output_options.strand_formats.clear();
-  std::stringstream list(args.formats);
-  for (std::string f; std::getline(list, f, ',');)
-    args.output_options.strand_formats.push_back("." + f);
-  CheckArgument(!args.output_options.strand_formats.empty(), "--formats: empty list");
+  args.output_options.strand_formats = ParseStrandFormats(args.formats);
   args.output_options.Check();
   args.options.Check();
-  const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
+  const Bust bust = LoadBust(args.bust_obj);
 
   Progress progress("reconstruct", 3, args.quiet);
   Reconstruction r = Reconstruct(args.options, args.photo, bust);
@@ -93,11 +90,8 @@ void AddReconstructCommand(CLI::App& app) {
                   "Generator model file (default: the shipped models/hairgan-cpu.pt, or "
                   "$HAIRGAN_MODEL)");
   AddUserMaskOptions(cmd, &o.photo);
-  cmd->add_option("--bust", args->bust_obj,
-                  "Bust OBJ in model space (default: the procedural bust)");
-  cmd->add_option("--formats", args->formats,
-                  "Strand files to write, comma-separated: data, hair, usda, ply, obj")
-      ->capture_default_str();
+  AddBustOption(cmd, &args->bust_obj);
+  AddStrandFormatsOption(cmd, &args->formats);
   AddSynthesisOptions(cmd, &args->options.synthesis);
   AddForwardOptions(cmd, &args->options.forward);
   cmd->add_option("--points", o.synthesis.growth.points_per_strand,

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
@@ -50,8 +51,7 @@ void RunRender(const RenderCommandArgs& args) {
   TriangleMesh mesh;
   const TriangleMesh* bust_mesh = nullptr;
   if (!args.no_bust) {
-    const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
-    mesh = bust.Mesh();
+    mesh = LoadBust(args.bust_obj).Mesh();
     bust_mesh = &mesh;
   }
 
@@ -96,9 +96,9 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--hair-width", args->hair_width,
                   "Strand width in pixels at S = 1024 (scaled for other sizes), (0, 16]")
       ->capture_default_str();
-  cmd->add_flag("--no-bust", args->no_bust, "Draw the hair alone (no bust, no occlusion by it)");
-  cmd->add_option("--bust-obj", args->bust_obj,
-                  "Bust mesh (Wavefront OBJ, model space) instead of the procedural bust");
+  CLI::Option* bust = AddBustOption(cmd, &args->bust_obj);
+  AddRenamedOption(cmd, "--bust-obj", "--bust OBJ");
+  AddNoBustFlag(cmd, &args->no_bust, bust, "Draw the hair alone (no bust, no occlusion by it)");
   cmd->add_option("--separator", args->separator, "Width of the white lines between views, px")
       ->capture_default_str();
   cmd->add_option("--columns", args->columns, "Views per row of the sheet (0 = all in one row)")

@@ -1,10 +1,11 @@
 // `hairgan synthesize`: orientation volume → strand hair model (synth/synthesize.h).
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
+#include "hairgan/cli/strand_options.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
@@ -31,21 +32,12 @@ struct SynthesizeArgs {
 void RunSynthesize(const SynthesizeArgs& args) {
   namespace fs = std::filesystem;
   args.options.Check();
-  std::vector<std::string> formats;
-  {
-    std::stringstream list(args.formats);
-    for (std::string f; std::getline(list, f, ',');) {
-      CheckArgument(f == "data" || f == "hair" || f == "usda" || f == "ply" || f == "obj",
-                    "--formats: unknown format '" + f + "' (known: data, hair, usda, ply, obj)");
-      formats.push_back(f);
-    }
-    CheckArgument(!formats.empty(), "--formats: empty list");
-  }
+  const std::vector<std::string> formats = ParseStrandFormats(args.formats);
   const Volume volume = ReadVolumeNpy(args.volume);
   CheckOrientationVolume(volume, args.volume);
   Maps maps;
   if (!args.maps.empty()) maps = ReadOrientationPngs(args.maps);
-  const Bust bust = args.bust_obj.empty() ? Bust::Procedural() : Bust::FromObj(args.bust_obj);
+  const Bust bust = LoadBust(args.bust_obj);
   MakeDirectories(args.output);
 
   Progress progress("synthesize", 2 + (args.rough_shape ? 1 : 0) + (args.preview_size > 0 ? 1 : 0),
@@ -56,8 +48,8 @@ void RunSynthesize(const SynthesizeArgs& args) {
   CheckArgument(
       !result.hair.strands.empty(),
       args.volume + ": the rough shape covers no part of the scalp: no strand could grow");
-  for (const std::string& f : formats)
-    WriteHairModel((fs::path(args.output) / ("hair." + f)).string(), result.hair);
+  for (const std::string& ext : formats)
+    WriteHairModel((fs::path(args.output) / ("hair" + ext)).string(), result.hair);
   progress.Advance();
   if (args.rough_shape) {
     WriteMesh((fs::path(args.output) / "rough_shape.obj").string(),
@@ -111,11 +103,8 @@ void AddSynthesizeCommand(CLI::App& app) {
                   "Folder with the orientation maps Ori.png + Conf.png (as `hairgan orient` or the "
                   "lab data write them) to warp the front field");
   cmd->add_option("-o,--output", args->output, "Output folder (created)")->required();
-  cmd->add_option("--bust", args->bust_obj,
-                  "Bust OBJ in model space (default: the procedural bust)");
-  cmd->add_option("--formats", args->formats,
-                  "Strand files to write, comma-separated: data, hair, usda, ply, obj")
-      ->capture_default_str();
+  AddBustOption(cmd, &args->bust_obj);
+  AddStrandFormatsOption(cmd, &args->formats);
   cmd->add_flag("--rough-shape", args->rough_shape,
                 "Also write the rough shape as rough_shape.obj");
   cmd->add_option("--mesh-refinement", args->mesh_refinement,

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
@@ -29,8 +30,6 @@ struct ViewCommandArgs {
 void RunView(const ViewCommandArgs& args) {
   CheckArgument(FileExtension(args.output) == ".html",
                 "--output must name a .html file, got '" + args.output + "'");
-  CheckArgument(!(args.no_bust && !args.bust_obj.empty()),
-                "--no-bust and --bust exclude each other");
   ViewerOptions options;
   const std::string name = std::filesystem::path(args.input).filename().string();
   options.title = args.title.empty() ? "hairgan: " + name : args.title;
@@ -65,10 +64,8 @@ void AddViewCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "Output page (.html)")->required();
-  cmd->add_option("--bust", args->bust_obj,
-                  "Bust mesh (Wavefront OBJ, model space) instead of the procedural bust")
-      ->check(CLI::ExistingFile);
-  cmd->add_flag("--no-bust", args->no_bust, "No bust (nothing hides the hair)");
+  CLI::Option* bust = AddBustOption(cmd, &args->bust_obj)->check(CLI::ExistingFile);
+  AddNoBustFlag(cmd, &args->no_bust, bust, "No bust (nothing hides the hair)");
   cmd->add_option("--photo", args->photo,
                   "Backdrop photo (PNG or JPEG, square, in the model-box camera: the aligned.png "
                   "of `hairgan photo` or `hairgan reconstruct`)")

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
@@ -28,7 +29,8 @@ struct VoxelizeArgs {
   std::string output;
   std::string vdb;
   std::string preview;
-  std::string bust = "procedural";
+  std::string bust_obj;  // "" = the procedural bust
+  bool no_bust = false;
   bool int8 = false;
   VoxelizeOptions options;
 };
@@ -52,11 +54,7 @@ void RunVoxelize(const VoxelizeArgs& args) {
   const VoxelGrid grid(GetPreset(args.preset));
   const HairModel hair = ReadHairModel(args.strands);
   std::unique_ptr<Bust> bust;
-  if (args.bust == "procedural") {
-    bust = std::make_unique<Bust>(Bust::Procedural());
-  } else if (args.bust != "none") {
-    bust = std::make_unique<Bust>(Bust::FromObj(args.bust));
-  }
+  if (!args.no_bust) bust = std::make_unique<Bust>(LoadBust(args.bust_obj));
   const auto start = std::chrono::steady_clock::now();
   VoxelizeStats stats;
   const Volume volume = VoxelizeStrands(args.options, hair, grid, bust.get(), &stats);
@@ -103,10 +101,10 @@ void AddVoxelizeCommand(CLI::App& app) {
                   "Also write an OpenVDB file: Vec3s grid 'orientation' and float grid 'occupancy' "
                   "in model-space metres");
   cmd->add_flag("--int8", args->int8, "Store the .npy as int8, round(v * 127)");
-  cmd->add_option("--bust", args->bust,
-                  "Bust whose inside stays empty: 'procedural' (the project's bust), 'none', or an "
-                  ".obj file in model space")
-      ->default_val(args->bust);
+  CLI::Option* bust = AddBustOption(cmd, &args->bust_obj);
+  AddNoBustFlag(cmd, &args->no_bust, bust,
+                "No bust: voxels inside the bust may hold hair (by default the inside of the bust "
+                "stays empty)");
   cmd->add_option("--splat-radius", args->options.splat_radius,
                   "Kernel radius around each strand segment, m (raised to 0.9 voxel edges)")
       ->default_val(args->options.splat_radius);

@@ -1,11 +1,12 @@
 # dataset: voxelisation of strands into orientation volumes, training poses, sample files and
 # (with the vision layers) training pairs (DESIGN.md §3, §6).
 #
-# The reading side (samples.cc: manifests, sample files) and the voxeliser need only core, io and
-# bust, so the training-only build (HAIRGAN_WITH_VISION=OFF) keeps them; making pairs needs the
-# renderer and the orientation code (orient uses OpenCV), so pairs.cc and dataset_builder.cc are
-# built only when the orient layer is.
+# The reading side (samples.cc: manifests, sample files), the voxeliser and the hairstyle sets
+# (hairstyle_set.cc: hairgen + render previews) need no OpenCV, so the training-only build
+# (HAIRGAN_WITH_VISION=OFF) keeps them; making pairs needs the orientation code (orient uses
+# OpenCV), so pairs.cc and dataset_builder.cc are built only when the orient layer is.
 set(HAIRGAN_DATASET_SOURCES
+  hairstyle_set.cc
   pose.cc
   pose_bust.cc
   samples.cc
@@ -14,25 +15,21 @@ set(HAIRGAN_DATASET_SOURCES
   voxelize.cc
   voxelize_bust.cc
 )
-set(HAIRGAN_DATASET_LIBS hairgan_core hairgan_io hairgan_bust)
+set(HAIRGAN_DATASET_LIBS hairgan_core hairgan_io hairgan_bust hairgan_hairgen hairgan_render)
 if(TARGET hairgan_orient)
   list(APPEND HAIRGAN_DATASET_SOURCES pairs.cc dataset_builder.cc)
-  list(APPEND HAIRGAN_DATASET_LIBS hairgan_orient hairgan_render)
+  list(APPEND HAIRGAN_DATASET_LIBS hairgan_orient)
 endif()
 add_library(hairgan_dataset ${HAIRGAN_DATASET_SOURCES})
 target_include_directories(hairgan_dataset PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS} nlohmann_json::nlohmann_json)
 
 set(HAIRGAN_DATASET_TESTS test_hair.cc voxel_mask_test.cc voxelize_test.cc voxelize_bust_test.cc
-  pose_test.cc samples_test.cc)
+  pose_test.cc samples_test.cc hairstyle_set_test.cc)
 if(TARGET hairgan_orient)
   list(APPEND HAIRGAN_DATASET_TESTS pairs_test.cc)
 endif()
-set(HAIRGAN_DATASET_TEST_LIBS hairgan_dataset)
-if(TARGET hairgan_orient)
-  list(APPEND HAIRGAN_DATASET_TEST_LIBS hairgan_hairgen)
-endif()
-hairgan_add_test(hairgan_dataset_test SOURCES ${HAIRGAN_DATASET_TESTS} LIBS ${HAIRGAN_DATASET_TEST_LIBS})
+hairgan_add_test(hairgan_dataset_test SOURCES ${HAIRGAN_DATASET_TESTS} LIBS hairgan_dataset)
 
 if(HAIRGAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)

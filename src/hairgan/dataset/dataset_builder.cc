@@ -9,6 +9,7 @@
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/progress.h"
 #include "hairgan/core/random.h"
+#include "hairgan/dataset/hairstyle_set.h"
 #include "hairgan/dataset/samples.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
@@ -28,40 +29,6 @@ void DatasetOptions::Check() const {
   CheckArgument(previews >= 0 && max_hairstyles >= 0, "dataset: counts must be ≥ 0");
   pose.Check();
   pair.Check();
-}
-
-std::vector<std::string> ListHairstyleFiles(const std::string& dir) {
-  std::vector<std::string> files;
-  const fs::path manifest = fs::path(dir) / "manifest.json";
-  if (fs::exists(manifest)) {
-    const std::vector<uint8_t> bytes = ReadFileBytes(manifest.string());
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(bytes.begin(), bytes.end());
-    } catch (const nlohmann::json::exception& e) {
-      throw FormatError(manifest.string(), -1, std::string("not valid JSON: ") + e.what());
-    }
-    if (j.contains("hairstyles") && j["hairstyles"].is_array()) {
-      for (const auto& e : j["hairstyles"]) {
-        if (e.value("mirrored", false)) continue;
-        const std::string file = e.value("file", "");
-        if (file.empty())
-          throw FormatError(manifest.string(), -1, "hairstyle entry without 'file'");
-        files.push_back((fs::path(dir) / file).string());
-      }
-    }
-  }
-  if (files.empty()) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      const std::string ext = FileExtension(e.path().string());
-      if (ext == ".data" || ext == ".hair") files.push_back(e.path().string());
-    }
-    if (ec) throw IoError(dir + ": cannot list folder: " + ec.message());
-  }
-  std::sort(files.begin(), files.end());
-  CheckArgument(!files.empty(), dir + ": no hairstyles (.data / .hair files) found");
-  return files;
 }
 
 namespace {

@@ -43,11 +43,8 @@ struct DatasetSummary {
   std::string manifest;  // path of the manifest written
 };
 
-// Strand files of a folder, sorted by name: the non-mirrored entries of its manifest.json when it
-// was written by `hairgan hairstyles` (mirroring is done by the poses), else every .data / .hair
-// file. Throws IoError when the folder cannot be read, InvalidArgument when it holds none.
-std::vector<std::string> ListHairstyleFiles(const std::string& dir);
-
+// The hairstyles of `options.hairstyles_dir` are those of dataset/hairstyle_set.h
+// ListHairstyleFiles (a hairstyle set's non-mirrored files, or every strand file of the folder).
 DatasetSummary BuildDataset(const DatasetOptions& options);
 
 // `hairgan dataset merge`: joins the shard manifests found in `dataset_dir` into manifest.json and

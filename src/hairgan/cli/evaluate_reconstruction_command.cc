@@ -1,7 +1,6 @@
 // hairgan evaluate-reconstruction: the whole pipeline after the photo stage (generator → strands)
 // on the maps of dataset samples, measured in image space (DESIGN.md §10) and against Y.
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/forward_options.h"
@@ -17,22 +16,6 @@ struct EvaluateReconstructionArgs {
   EvaluateReconstructionOptions options;
   std::string json_path;
 };
-
-nlohmann::json MetricsJson(const SampleReconstructionMetrics& s) {
-  const ReconstructionMetrics& m = s.reconstruction;
-  return {{"id", s.id},
-          {"silhouette_iou", m.image.silhouette_iou},
-          {"silhouette_precision", m.image.precision},
-          {"silhouette_recall", m.image.recall},
-          {"orientation_error_undirected_deg", m.image.undirected_angle_deg},
-          {"orientation_error_directed_deg", m.image.directed_angle_deg},
-          {"volume_iou", s.volume.iou},
-          {"points_inside_bust", m.points_inside_bust},
-          {"scalp_hole_front_px", m.scalp_holes_front.largest},
-          {"scalp_hole_back_px", m.scalp_holes_back.largest},
-          {"standing_strands", m.standing.standing},
-          {"upper_head_strands", m.standing.upper_head_strands}};
-}
 
 void RunEvaluateReconstruction(const EvaluateReconstructionArgs& args) {
   std::printf("%-28s %7s %7s %7s %9s %9s %8s %11s %8s\n", "sample", "sil.IoU", "prec", "recall",
@@ -51,26 +34,8 @@ void RunEvaluateReconstruction(const EvaluateReconstructionArgs& args) {
               e.silhouette_iou, e.precision, e.recall, e.undirected_deg, e.directed_deg,
               e.volume_iou, e.scalp_hole_front_px, e.scalp_hole_back_px, 100 * e.standing_share);
   if (!args.json_path.empty()) {
-    nlohmann::json samples = nlohmann::json::array();
-    for (const SampleReconstructionMetrics& s : e.samples) samples.push_back(MetricsJson(s));
-    const nlohmann::json out = {
-        {"model", args.options.model_path},
-        {"volume", args.options.ground_truth ? "ground truth" : "generator"},
-        {"data", args.options.data_dir},
-        {"split", args.options.split},
-        {"samples", samples},
-        {"mean",
-         {{"silhouette_iou", e.silhouette_iou},
-          {"silhouette_precision", e.precision},
-          {"silhouette_recall", e.recall},
-          {"orientation_error_undirected_deg", e.undirected_deg},
-          {"orientation_error_directed_deg", e.directed_deg},
-          {"volume_iou", e.volume_iou},
-          {"scalp_hole_front_px", e.scalp_hole_front_px},
-          {"scalp_hole_back_px", e.scalp_hole_back_px},
-          {"worst_scalp_hole_back_px", e.worst_scalp_hole_back_px},
-          {"standing_share", e.standing_share}}}};
-    AtomicWrite(args.json_path, [&](std::ostream& o) { o << out.dump(2) << "\n"; });
+    const std::string text = EvaluationJson(args.options, e).dump(2) + "\n";
+    AtomicWrite(args.json_path, [&](std::ostream& o) { o << text; });
   }
 }
 

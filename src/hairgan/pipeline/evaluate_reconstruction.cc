@@ -72,4 +72,46 @@ ReconstructionEvaluation EvaluateReconstructions(
   return out;
 }
 
+namespace {
+
+nlohmann::json SampleJson(const SampleReconstructionMetrics& s) {
+  const ReconstructionMetrics& m = s.reconstruction;
+  return {{"id", s.id},
+          {"silhouette_iou", m.image.silhouette_iou},
+          {"silhouette_precision", m.image.precision},
+          {"silhouette_recall", m.image.recall},
+          {"orientation_error_undirected_deg", m.image.undirected_angle_deg},
+          {"orientation_error_directed_deg", m.image.directed_angle_deg},
+          {"volume_iou", s.volume.iou},
+          {"points_inside_bust", m.points_inside_bust},
+          {"scalp_hole_front_px", m.scalp_holes_front.largest},
+          {"scalp_hole_back_px", m.scalp_holes_back.largest},
+          {"standing_strands", m.standing.standing},
+          {"upper_head_strands", m.standing.upper_head_strands}};
+}
+
+}  // namespace
+
+nlohmann::json EvaluationJson(const EvaluateReconstructionOptions& options,
+                              const ReconstructionEvaluation& e) {
+  nlohmann::json samples = nlohmann::json::array();
+  for (const SampleReconstructionMetrics& s : e.samples) samples.push_back(SampleJson(s));
+  return {{"model", options.model_path},
+          {"volume", options.ground_truth ? "ground truth" : "generator"},
+          {"data", options.data_dir},
+          {"split", options.split},
+          {"samples", samples},
+          {"mean",
+           {{"silhouette_iou", e.silhouette_iou},
+            {"silhouette_precision", e.precision},
+            {"silhouette_recall", e.recall},
+            {"orientation_error_undirected_deg", e.undirected_deg},
+            {"orientation_error_directed_deg", e.directed_deg},
+            {"volume_iou", e.volume_iou},
+            {"scalp_hole_front_px", e.scalp_hole_front_px},
+            {"scalp_hole_back_px", e.scalp_hole_back_px},
+            {"worst_scalp_hole_back_px", e.worst_scalp_hole_back_px},
+            {"standing_share", e.standing_share}}}};
+}
+
 }  // namespace hairgan

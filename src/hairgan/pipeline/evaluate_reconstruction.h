@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,16 @@ struct ReconstructionEvaluation {
 ReconstructionEvaluation EvaluateReconstructions(
     const EvaluateReconstructionOptions& options,
     const std::function<void(const SampleReconstructionMetrics&)>& on_sample = {});
+
+// The evaluation as JSON (`hairgan evaluate-reconstruction --json`):
+//   {"model": PATH, "volume": "ground truth" | "generator", "data": DIR, "split": "test",
+//    "samples": [{"id", "silhouette_iou", "silhouette_precision", "silhouette_recall",
+//                 "orientation_error_undirected_deg", "orientation_error_directed_deg",
+//                 "volume_iou", "points_inside_bust", "scalp_hole_front_px", "scalp_hole_back_px",
+//                 "standing_strands", "upper_head_strands"}, ...],
+//    "mean": {the means of ReconstructionEvaluation under the same names, plus
+//             "worst_scalp_hole_back_px" and "standing_share"}}
+nlohmann::json EvaluationJson(const EvaluateReconstructionOptions& options,
+                              const ReconstructionEvaluation& evaluation);
 
 }  // namespace hairgan

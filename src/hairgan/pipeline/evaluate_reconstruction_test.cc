@@ -99,6 +99,22 @@ TEST(EvaluateReconstructions, GroundTruthVolumesOfTwoSamples) {
   EXPECT_LE(e.worst_scalp_hole_back_px, 250);
   EXPECT_LT(e.standing_share, 0.12);
 
+  // The JSON of --json: the samples in order and the means.
+  const nlohmann::json j = EvaluationJson(options, e);
+  EXPECT_EQ(j["volume"], "ground truth");
+  EXPECT_EQ(j["split"], "test");
+  EXPECT_EQ(j["model"], data.model);
+  ASSERT_EQ(j["samples"].size(), 2u);
+  EXPECT_EQ(j["samples"][1]["id"], e.samples[1].id);
+  EXPECT_DOUBLE_EQ(j["samples"][1]["silhouette_iou"].get<double>(),
+                   e.samples[1].reconstruction.image.silhouette_iou);
+  EXPECT_EQ(j["samples"][0]["upper_head_strands"].get<int64_t>(),
+            e.samples[0].reconstruction.standing.upper_head_strands);
+  EXPECT_DOUBLE_EQ(j["mean"]["silhouette_iou"].get<double>(), e.silhouette_iou);
+  EXPECT_DOUBLE_EQ(j["mean"]["volume_iou"].get<double>(), 1.0);
+  EXPECT_EQ(j["mean"]["worst_scalp_hole_back_px"].get<int64_t>(), worst);
+  EXPECT_DOUBLE_EQ(j["mean"]["standing_share"].get<double>(), e.standing_share);
+
   options.split = "val";
   EXPECT_THROW(EvaluateReconstructions(options), InvalidArgument);
   options.split = "nope";

@@ -3,6 +3,7 @@ add_library(hairgan_bust
   marching_tets.cc
   mesh_distance.cc
   obj_mesh.cc
+  pose_bust.cc
   procedural_sdf.cc
   sdf_grid.cc
 )

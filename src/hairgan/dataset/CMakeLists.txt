@@ -7,8 +7,6 @@
 # OpenCV), so pairs.cc and dataset_builder.cc are built only when the orient layer is.
 set(HAIRGAN_DATASET_SOURCES
   hairstyle_set.cc
-  pose.cc
-  pose_bust.cc
   samples.cc
   volume_preview.cc
   voxel_mask.cc

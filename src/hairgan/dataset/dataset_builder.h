@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "hairgan/core/pose.h"
 #include "hairgan/dataset/pairs.h"
-#include "hairgan/dataset/pose.h"
 #include "hairgan/dataset/samples.h"
 
 namespace hairgan {

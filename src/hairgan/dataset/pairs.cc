@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/bust/pose_bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/random.h"

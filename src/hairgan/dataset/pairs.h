@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "hairgan/core/pose.h"
 #include "hairgan/core/types.h"
-#include "hairgan/dataset/pose.h"
 #include "hairgan/dataset/voxelize.h"
 #include "hairgan/orient/direction.h"
 #include "hairgan/orient/orientation.h"

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "hairgan/bust/bust.h"
-#include "hairgan/dataset/pose.h"
+#include "hairgan/bust/pose_bust.h"
 #include "hairgan/dataset/test_hair.h"
 #include "hairgan/dataset/voxelize.h"
 

@@ -12,7 +12,7 @@ add_library(hairgan_photo
 )
 target_include_directories(hairgan_photo PUBLIC ${HAIRGAN_SRC} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(hairgan_photo
-  PUBLIC hairgan_core hairgan_io hairgan_bust hairgan_orient hairgan_dataset hairgan_eval
+  PUBLIC hairgan_core hairgan_io hairgan_bust hairgan_orient hairgan_eval
   PRIVATE ${OpenCV_LIBS} dlib::dlib)
 # The learned person matte (person_matte.h) runs on the net layer's TF.js runner, so it is built
 # when libtorch is (HAIRGAN_WITH_TORCH); its model search order names the source and install trees.

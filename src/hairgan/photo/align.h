@@ -8,7 +8,7 @@
 //                                              no in-plane rotation: a tilted head is a rotation of
 //                                              the bust about z, as in the training poses)
 //   bust landmark L (3D, unposed) ↦ posed L' = C + R (L − C), C = ModelBox::Center(), R the
-//     rotation of a dataset/pose.h Pose (R = Rz·Ry·Rx, mirror off), i.e. the convention of the
+//     rotation of a core/pose.h Pose (R = Rz·Ry·Rx, mirror off), i.e. the convention of the
 //     training poses, so a photo pose is one the network has seen when it lies in their ranges;
 //   the fit minimises Σ_i w_i ρ(‖s·q_i + t − Π(L'_i)‖) over s, t and the three angles, Π the
 //     orthographic projection PointToPixel, ρ Huber's loss (iteratively reweighted least squares,
@@ -28,8 +28,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hairgan/core/pose.h"
 #include "hairgan/core/types.h"
-#include "hairgan/dataset/pose.h"
 
 namespace hairgan {
 
@@ -55,7 +55,7 @@ struct AlignOptions {
   double pitch_prior_deg = 10.0;
   // Fit the head rotation (false: s and t only, the bust stays unposed).
   bool fit_rotation = true;
-  // Clamp the fitted angles to the ranges of the training poses (dataset/pose.h PoseOptions
+  // Clamp the fitted angles to the ranges of the training poses (core/pose.h PoseOptions
   // defaults: x ±15°, y ±30°, z ±20°; s and t are refitted after a clamp): the network never saw
   // heads turned further.
   bool clamp_to_training_range = true;
@@ -72,7 +72,7 @@ struct Alignment {
   Eigen::Vector2d translation = Eigen::Vector2d::Zero();
   // The head rotation applied to the bust: angles (degrees, Pose convention, mirror false),
   // its matrix R, and the rigid transform p ↦ C + R (p − C) (= pose.Rotation(); give it to
-  // Bust::Posed, or use PoseBust(pose, bust)).
+  // Bust::Posed, or use bust/pose_bust.h PoseBust(pose, bust)).
   Pose pose;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Isometry3d bust_pose = Eigen::Isometry3d::Identity();

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/bust/pose_bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
-#include "hairgan/dataset/pose.h"
 
 namespace hairgan {
 namespace {

@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "hairgan/bust/pose_bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
-#include "hairgan/dataset/pose.h"
 #include "hairgan/photo/read_photo.h"
 
 namespace hairgan {

@@ -4,7 +4,7 @@
 //   photo ──DetectFace (dlib: largest face, 68 landmarks)──► landmarks
 //   landmarks ──AlignToBust──► s, t (for the image) and the head rotation r (for the bust)
 //   photo ──WarpToModelSpace(s, t)──► aligned S × S image (the model-space camera of the box)
-//   bust ──PoseBust(r) (dataset/pose.h: rotation about the box centre)──► posed bust ──► depth map
+//   bust ──PoseBust(r) (bust/pose_bust.h: rotation about the box centre)──► posed bust ──► depth map
 //   photo ──ComputePersonMatte (MediaPipe selfie model)──WarpToModelSpace──► person matte
 //   aligned image, person matte ──EstimateHairMask (hair_mask.h) or mask_path──► mask
 //   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──

@@ -1,4 +1,4 @@
-#include "hairgan/dataset/pose.h"
+#include "hairgan/core/pose.h"
 
 #include <algorithm>
 #include <cmath>

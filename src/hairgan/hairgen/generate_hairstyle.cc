@@ -104,23 +104,44 @@ HeadFrame MakeHeadFrame(const Bust& bust, const std::vector<ScalpPoint>& roots) 
         const double r = f.hairline[(b + 1) % HeadFrame::kAzimuthBins];
         f.hairline[b] = std::min(l, r);
       }
-  // Ears: centred 8 mm below and 3.2 cm behind the upper jaw landmarks (where the procedural
-  // bust's ear is: 1.68–1.76 m high, 1.4–4.2 cm behind them, flaring out from 95 to 114 mm
-  // towards its back rim), the proxy reaching 5 mm beyond the outermost surface point within
-  // ±2 cm of that centre.
+  // Ears: found on the surface. Seen from the side, over a window around the upper jaw landmark
+  // (7 cm below to 3 cm above it, 10 cm behind to 1 cm in front of it, 5 mm cells), the ear is
+  // where the bust reaches more than 1 cm beyond the median reach of its row (the head there);
+  // the proxy is centred at the excess-weighted centroid of those cells and reaches 5 mm beyond
+  // the outermost of them. (Placed at a fixed offset from the jaw landmarks instead, it missed the
+  // ear on a bust with other face proportions.) With no such cells (a bust without ears), 8 mm
+  // below and 3.2 cm behind the landmark.
   for (int e = 0; e < 2; ++e) {
     const double side = e == 0 ? -1 : 1;
     const Vec3 jaw = local[e == 0 ? 0 : 16];
-    const Vec3 centre(0, jaw.y() - 0.008, jaw.z() - 0.032);
     const Vec3 dir = f.axes * Vec3(-side, 0, 0);
-    double outer = std::abs(jaw.x());
-    for (int a = -1; a <= 1; ++a) {
-      for (int b = -2; b <= 2; ++b) {
-        const Vec3 start(side * 0.35, centre.y() + 0.02 * a, centre.z() + 0.01 * b);
+    constexpr int kRows = 21, kCols = 23;
+    double reach[kRows][kCols];
+    for (int i = 0; i < kRows; ++i) {
+      for (int k = 0; k < kCols; ++k) {
+        const Vec3 start(side * 0.35, jaw.y() - 0.07 + 0.005 * i, jaw.z() - 0.10 + 0.005 * k);
         const std::optional<double> t = bust.RayCast(f.World(start), dir, 0.35);
-        if (t) outer = std::max(outer, 0.35 - *t);
+        reach[i][k] = t ? 0.35 - *t : -1;
       }
     }
+    double weight = 0, outer = std::abs(jaw.x());
+    Vec3 centre(0, 0, 0);
+    for (int i = 0; i < kRows; ++i) {
+      std::vector<double> row;
+      for (int k = 0; k < kCols; ++k)
+        if (reach[i][k] > 0) row.push_back(reach[i][k]);
+      if (row.size() < kCols / 2) continue;
+      std::nth_element(row.begin(), row.begin() + row.size() / 2, row.end());
+      const double median = row[row.size() / 2];
+      for (int k = 0; k < kCols; ++k) {
+        const double excess = reach[i][k] - median;
+        if (excess <= 0.01) continue;
+        centre += excess * Vec3(0, jaw.y() - 0.07 + 0.005 * i, jaw.z() - 0.10 + 0.005 * k);
+        weight += excess;
+        outer = std::max(outer, reach[i][k]);
+      }
+    }
+    centre = weight > 0 ? Vec3(centre / weight) : Vec3(0, jaw.y() - 0.008, jaw.z() - 0.032);
     f.ear_centre[e] =
         f.World(Vec3(side * (outer + 0.005 - f.ear_axes.x()), centre.y(), centre.z()));
   }
@@ -204,6 +225,11 @@ struct StrandPlan {
   // m, other hair falling over the middle of the forehead stops this far above the brows (varied
   // per strand, so the forehead edge is not one straight cut).
   double forehead_gap = 0;
+  bool hug = false;        // stays within the shell at every height (short straight hair)
+  bool no_shell = false;   // no shell at all (afro: coils stand out from the scalp)
+  double thickness = 1e9;  // m, growth stops this far beyond the root (afro, AfroReach)
+  double tuck_side = 0;    // ±1: tucked behind the ear on that side of the head; 0: not tucked
+  bool tied = false;       // gathered to the tie point (params.tie), then hangs / coils from it
 };
 
 // Strand length per unit of centre-line length added by curls (helix) and waves (sine).
@@ -229,10 +255,13 @@ StrandPlan PlanStrand(const HairstyleParams& p, const HeadFrame& f, const ScalpP
   const double front = std::max(0.0, std::cos(az));
   const bool front_zone = std::abs(az) < p.fringe_width && el < hairline + 0.5 && l.z() > 0;
   plan.fringe = p.front == Front::kFringe && front_zone;
-  // Without a part, a "natural" front is combed back too (only a fringe falls forward).
+  const bool afro = p.family == Family::kAfro;
+  // Slicked-back hair is combed back everywhere in front of the whorl; without a part, a "natural"
+  // front is combed back too (only a fringe falls forward).
+  const bool slicked = p.family == Family::kSlickedBack;
   const bool swept =
       (p.front == Front::kSweptBack || (p.front == Front::kNatural && p.part == Part::kNone)) &&
-      (std::abs(az) < 1.3 || h > 0.6) && l.z() > f.whorl.z();
+      (slicked || std::abs(az) < 1.3 || h > 0.6) && l.z() > f.whorl.z();
 
   // Length map.
   const double wb = std::max(0.0, -std::cos(az)), ws = std::abs(std::sin(az)), wf = front;
@@ -240,38 +269,81 @@ StrandPlan PlanStrand(const HairstyleParams& p, const HeadFrame& f, const ScalpP
       (wb * p.length_nape + ws * p.length_side + wf * p.length_front) / (wb + ws + wf + 1e-9);
   double factor = low + (1 - low) * SmoothStep(0, 1, h);
   factor *= std::max(0.5, 1 + p.length_jitter * rng.Normal());
+  // Asymmetric cuts: longer on one side, by 1 ± asymmetry at the sides, blended over the top.
+  factor *= 1 + p.asymmetry * std::max(-1.0, std::min(1.0, l.x() / 0.05));
   plan.length = p.length_top * factor / CurlLengthFactor(p);
   if (plan.fringe) {
     plan.length = p.fringe_length * rng.Uniform(0.85, 1.1);
     plan.fringe_gap = rng.Uniform(0.004, 0.014);
   }
   plan.forehead_gap = rng.Uniform(0.0, 0.03);
+  if (p.sweep != 0) {
+    // Swept hair crosses the forehead diagonally: it ends high next to the part and just above the
+    // brow on the side it is swept to (one straight edge across the forehead looked cut).
+    const double across = std::max(-1.0, std::min(1.0, (p.sweep > 0 ? 1 : -1) * l.x() / 0.06));
+    plan.forehead_gap =
+        std::max(0.0, plan.forehead_gap * 0.5 + 0.025 * std::abs(p.sweep) * (1 - across));
+  }
+
+  // Ties gather every strand but the fringe and, at the front hairline's sides (temples, in front
+  // of the ears), a share `tendrils` of loose face-framing strands.
+  const bool tendril_zone = std::abs(az) > 0.45 && std::abs(az) < 1.7 && el < hairline + 0.35;
+  const double tendril_draw = rng.Uniform();
+  const double tendril_length = rng.Uniform(0.12, 0.28);  // m
+  if (p.tie != Tie::kNone && !plan.fringe) {
+    if (tendril_zone && tendril_draw < p.tendrils) {
+      plan.length = std::min(plan.length, tendril_length);
+    } else {
+      plan.tied = true;
+    }
+  }
 
   // Combing direction on the scalp.
   const Vec3 down_t = Tangential(down, n);
   Vec3 comb;
   double lift = p.lift * rng.Uniform(0.7, 1.3);
   const Vec3 whorl_away = SafeNormalized(Tangential(f.axes * (l - f.whorl), n), down_t);
-  if (plan.fringe) {
+  const double dx = l.x() - p.part_offset;
+  const double part_sign = dx >= 0 ? 1 : -1;
+  // Sweep: the top on the heavier side of the part (or all of it without one) is combed sideways.
+  const double sweep_sign = p.sweep >= 0 ? 1 : -1;
+  const bool swept_side = p.part == Part::kNone || part_sign == sweep_sign;
+  const double sweep = swept_side ? std::abs(p.sweep) : 0;
+  double part_distance = 1;  // m, distance of the root from the part line (in front of the whorl)
+  if (afro) {
+    // Coils stand out from the upper head; lower down they first fall along it (over the ears and
+    // the nape), so the volume is rounded instead of a cap ending at the brows.
+    comb = 0.5 * whorl_away + down_t;
+    lift = std::min(1.5, p.lift * rng.Uniform(0.92, 1.08)) * (0.3 + 0.7 * SmoothStep(0.0, 0.6, h));
+  } else if (plan.fringe) {
     comb = Tangential(ez, n).normalized() * 1.0 + 0.3 * down_t;
   } else if (swept) {
     comb = Tangential(-ez, n) + 0.4 * down_t;
-    if (p.front == Front::kSweptBack) lift += 0.25;
+    if (p.front == Front::kSweptBack && !slicked) lift += 0.25;
+    comb += 1.5 * sweep * Tangential(sweep_sign * ex, n);
   } else if (front_zone) {
     // Natural front: away from the part (or the mid-line) and slightly back, off the face.
     const double sign = l.x() - (p.part == Part::kNone ? 0.0 : p.part_offset) >= 0 ? 1 : -1;
     comb = 2.0 * Tangential(sign * ex, n) + 0.7 * Tangential(-ez, n) + 0.3 * down_t;
+    comb += 2.0 * sweep * Tangential(sweep_sign * ex, n);
+    if (p.part != Part::kNone) part_distance = std::abs(dx);
   } else if (p.part == Part::kNone) {
     comb = whorl_away + 0.6 * down_t;
   } else {
-    const double dx = l.x() - p.part_offset;
-    const double sign = dx >= 0 ? 1 : -1;
-    const Vec3 away = Tangential(sign * ex, n);
+    const Vec3 away = Tangential(part_sign * ex, n);
     // Along the part (in front of the whorl) hair goes sideways; behind it radiates from the whorl.
     const double behind = SmoothStep(0.0, 0.04, f.whorl.z() - l.z());
     const double top = SmoothStep(0.2, 0.8, h);
     comb = (1 - behind) * (down_t + 2.0 * top * away) + behind * (whorl_away + 0.6 * down_t);
-    if (std::abs(dx) < 0.012 && behind < 0.5) lift *= 0.4;  // a flat, visible part
+    comb += (1 - behind) * 2.5 * top * sweep * Tangential(sweep_sign * ex, n);
+    if (behind < 0.5) part_distance = std::abs(dx);
+  }
+  // A visible part: hair next to the part line leaves it flat and sideways (the scalp shows
+  // between the two sides).
+  if (part_distance < 0.02 && !plan.fringe && !afro) {
+    const double near = 1 - SmoothStep(0.0, 0.02, part_distance);
+    comb += 2.5 * near * Tangential(part_sign * ex, n);
+    lift *= 1 - 0.8 * near;
   }
   if (!plan.fringe && (l.z() > 0 || (l.z() > f.whorl.z() && p.front != Front::kFringe))) {
     // Only the fringe is combed towards the face.
@@ -280,20 +352,80 @@ StrandPlan PlanStrand(const HairstyleParams& p, const HeadFrame& f, const ScalpP
   }
   comb = SafeNormalized(comb, SafeNormalized(down_t, ez));
   plan.direction = SafeNormalized(std::cos(lift) * comb + std::sin(lift) * n, n);
-  // Upper layers keep further off the head.
-  plan.margin = 0.002 + p.volume * SmoothStep(0, 1, h) * rng.Uniform(0.5, 0.9);
+  // Upper layers keep further off the head; next to a part less (it stays visible).
+  plan.margin = 0.002 + p.volume * SmoothStep(0, 1, h) * rng.Uniform(0.5, 0.9) *
+                            SmoothStep(0.0, 0.03, part_distance);
   plan.shell = 0.002 + 0.3 * p.volume + 0.006 * std::sin(std::min(lift, 1.2));
+  if (afro) plan.margin = 0.002;  // (its volume is the coils' reach, below)
+  plan.no_shell = afro;
+  // An afro's coils end `volume` (±10 %) beyond their root (AfroReach): a rounded volume; lower
+  // down they first fall along the head, over the ears and the nape.
+  plan.thickness = afro ? p.volume * rng.Uniform(0.9, 1.1) : 1e9;
+  // Short straight hair lies on the head all the way down (at the nape and above the ears too):
+  // left free below the ears, short stiff strands stood out in wings.
+  plan.hug =
+      !plan.fringe && p.curl_radius == 0 && p.tie == Tie::kNone &&
+      (plan.length < 0.15 || p.family == Family::kBuzzCut || p.family == Family::kSlickedBack ||
+       p.family == Family::kVeryShortCrop || p.family == Family::kShortLayered);
   plan.side = l.x() >= 0 ? 1 : -1;
   plan.shoulder_side = std::abs(az) < rng.Uniform(1.2, 1.8) ? 1 : -1;
+  const bool tuck_plus = p.tuck == Tuck::kPlusX || p.tuck == Tuck::kBoth;
+  const bool tuck_minus = p.tuck == Tuck::kMinusX || p.tuck == Tuck::kBoth;
+  if (!plan.fringe && !plan.tied && ((plan.side > 0 && tuck_plus) || (plan.side < 0 && tuck_minus)))
+    plan.tuck_side = plan.side;
   return plan;
 }
 
 double CutHeight(const HairstyleParams& p, const Vec3& l) {
   if (p.cut_y == 0) return -1e9;
   double y = p.cut_y;
+  y -= 0.08 * p.asymmetry * std::max(-1.0, std::min(1.0, l.x() / 0.08));  // longer on one side
   y -= p.cut_front_drop * SmoothStep(-0.04, 0.10, l.z());
   y -= p.cut_u_shape * SmoothStep(0.0, 0.12, -l.z()) * std::exp(-(l.x() * l.x()) / (0.1 * 0.1));
   return y;
+}
+
+// Resamples a polyline to `points` points equally spaced by arc length.
+std::vector<Vec3> Resample(const std::vector<Vec3>& line, int points) {
+  std::vector<double> arc(line.size(), 0.0);
+  for (size_t i = 1; i < line.size(); ++i) arc[i] = arc[i - 1] + (line[i] - line[i - 1]).norm();
+  std::vector<Vec3> out(points);
+  const double total = arc.back();
+  size_t k = 0;
+  for (int j = 0; j < points; ++j) {
+    const double t = total * j / (points - 1);
+    while (k + 2 < line.size() && arc[k + 1] < t) ++k;
+    if (line.size() == 1) {
+      out[j] = line[0];
+      continue;
+    }
+    const double seg = arc[k + 1] - arc[k];
+    const double a = seg > 0 ? Clamp01((t - arc[k]) / seg) : 0;
+    out[j] = line[k] + a * (line[k + 1] - line[k]);
+  }
+  return out;
+}
+
+// Direction that takes hair at `pos` (local `l`) behind the ear on `side` (±1) while it is above
+// the ear's top and in front of its back, else zero: tucked hair runs back over the ear's root and
+// falls behind it, so the ear shows. (Hair already below the ear's top stays in front of it.)
+Vec3 TuckPull(const HeadFrame& f, const Vec3& pos, const Vec3& l, double side) {
+  const int e = side < 0 ? 0 : 1;
+  const Vec3 ear = f.Local(f.ear_centre[e]);
+  const double ear_top = ear.y() + 0.045, ear_back = ear.z() - 0.035;
+  if (l.x() * side <= 0 || l.y() < ear_top - 0.01 || l.y() > ear_top + 0.08 || l.z() < ear_back)
+    return Vec3::Zero();
+  // Aim just above the ear's top, behind it, close to the head.
+  const Vec3 target(side * (std::abs(ear.x()) - 0.015), ear_top + 0.005, ear_back - 0.02);
+  return SafeNormalized(f.World(target) - pos, Vec3::Zero());
+}
+
+// Distance from the head centre in a metric stretched below it (heights below the centre count
+// 0.55×): an afro's coils end at a fixed reach beyond their root in it, so hair from the lower
+// scalp falls to the jaw before it ends. (Ending at a fixed distance from the bust, coils at the
+// temples ended at the brows: the face recedes below them.)
+double AfroReach(const Vec3& l) {
+  return std::sqrt(l.x() * l.x() + l.z() * l.z() + l.y() * l.y() * (l.y() < 0 ? 0.3 : 1.0));
 }
 
 // Grows the centre line (step-wise), then resamples it to `points` points by arc length.
@@ -309,6 +441,10 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
   while (s + 1e-9 < plan.length) {
     const double h = std::min(step, plan.length - s);
     dir = SafeNormalized(dir + h * bend * (gravity - gravity.dot(dir) * dir), gravity);
+    if (plan.tuck_side != 0) {
+      const Vec3 pull = TuckPull(f, pos, f.Local(pos), plan.tuck_side);
+      if (pull.squaredNorm() > 0) dir = SafeNormalized(dir + 3.0 * pull, dir);
+    }
     Vec3 next = pos + h * dir;
     // The offset from the scalp builds up over a length of 2× itself (at least 3 cm), so hair
     // leaves the scalp at about 27° instead of standing up where the layers over the upper head are
@@ -319,21 +455,23 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     bool contact = false;
     const double sd = bust.SignedDistance(next);
     // Only hair long enough to pass an ear goes over it; shorter hair ends on or beside it (a
-    // short cut's ears show), instead of rounding into a puff over it.
-    const bool over_ears = plan.length - s > kEarCoverLength;
+    // short cut's ears show), instead of rounding into a puff over it. Tucked hair goes behind it.
+    const bool over_ears =
+        (plan.length - s > kEarCoverLength || plan.no_shell) && plan.tuck_side == 0;
     next = Collide(bust, f, next, margin, over_ears, &contact);
-    if (contact) {
-      // pushed out
-    } else if (f.Local(next).y() > f.shell_bottom_y) {
-      // Styled hair over the upper head stays in a shell: it lies on the layers below. The shell
-      // is measured from the bust and the ear proxies together: from the bust alone it pulled
-      // the hair into the creases in front of and behind the ears and left them bare (2–12
-      // strands per 4 mm cell over the ear against ~100 beside it, on a bob).
+    if (contact || plan.no_shell) {
+      // pushed out, or free (afro)
+    } else if (plan.hug || f.Local(next).y() > f.shell_bottom_y) {
+      // Styled hair over the upper head stays in a shell: it lies on the layers below (short hair
+      // everywhere). The shell is measured from the bust and the ear proxies together: from the
+      // bust alone it pulled the hair into the creases in front of and behind the ears and left
+      // them bare (2–12 strands per 4 mm cell over the ear against ~100 beside it, on a bob).
       const double shell_sd =
           over_ears && NearEars(f, next, 0) ? HairBodyDistance(bust, f, next) : sd;
       const double shell = margin + plan.shell;
       const Vec3 normal = bust.Normal(next);
-      if (shell_sd > shell && normal.dot(f.axes.col(1)) > -0.5) next -= (shell_sd - shell) * normal;
+      if (shell_sd > shell && (plan.hug || normal.dot(f.axes.col(1)) > -0.5))
+        next -= (shell_sd - shell) * normal;
     }
     Vec3 l = f.Local(next);
     if (plan.fringe) {
@@ -355,36 +493,152 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
     }
     dir = SafeNormalized(next - pos, dir);
     if (contact && next.y() < f.chin_world_y) {
-      // Resting on the shoulders: slide to the front or the back instead of along them.
-      dir = SafeNormalized(dir + 0.6 * plan.shoulder_side * ez, dir);
+      // Resting on the shoulders: slide to the front or the back instead of along them (tucked
+      // hair to the back).
+      const double slide = plan.tuck_side != 0 ? -1 : plan.shoulder_side;
+      dir = SafeNormalized(dir + 0.6 * slide * ez, dir);
     }
     next = pos + h * dir;
     bool again = false;
     next = Collide(bust, f, next, margin, over_ears, &again);
-    if (next.y() < ModelBox::Origin().y() + 0.005) break;
+    if (next.y() < ModelBox::Origin().y() + 0.005 || next.y() > ModelBox::Max().y() - 0.005) break;
+    if (plan.thickness < 1 &&
+        AfroReach(f.Local(next)) > AfroReach(f.Local(plan.root)) + plan.thickness)
+      break;
     s += (next - pos).norm();
     pos = next;
     line.push_back(pos);
     if (s > 0.02 && pos.y() < CutHeight(p, f.Local(pos))) break;
   }
-  // Resample by arc length.
-  std::vector<double> arc(line.size(), 0.0);
-  for (size_t i = 1; i < line.size(); ++i) arc[i] = arc[i - 1] + (line[i] - line[i - 1]).norm();
-  std::vector<Vec3> out(points);
-  const double total = arc.back();
-  size_t k = 0;
-  for (int j = 0; j < points; ++j) {
-    const double t = total * j / (points - 1);
-    while (k + 2 < line.size() && arc[k + 1] < t) ++k;
-    if (line.size() == 1) {
-      out[j] = line[0];
-      continue;
-    }
-    const double seg = arc[k + 1] - arc[k];
-    const double a = seg > 0 ? Clamp01((t - arc[k]) / seg) : 0;
-    out[j] = line[k] + a * (line[k + 1] - line[k]);
+  return Resample(line, points);
+}
+
+// The tie of a ponytail or a bun (params.tie), model space.
+struct TieGeometry {
+  Vec3 surface;  // scalp point under the tie
+  Vec3 axis;     // outward unit normal there: the bundle leaves the head along it
+  Vec3 point;    // centre of the bundle at the tie
+  Vec3 u, v;     // unit axes of the bundle's cross-section (⟂ axis)
+  // Ponytail: centre line of the tail from `point`, kTailStep apart, with a transported frame.
+  std::vector<Vec3> tail, tail_u, tail_v;
+  Vec3 bun_centre;  // bun: centre of the (flattened) sphere the strands coil on
+};
+constexpr double kTailStep = 0.004;
+
+// Radius (m) of the ponytail bundle at arc length s below the tie: widens from tie_radius to
+// tail_radius over the first 6 cm.
+double TailRadius(const HairstyleParams& p, double s) {
+  return p.tie_radius + (p.tail_radius - p.tie_radius) * SmoothStep(0, 0.06, s);
+}
+
+TieGeometry MakeTie(const HairstyleParams& p, const HeadFrame& f, const Bust& bust) {
+  TieGeometry t;
+  // At the back of the head (azimuth π) at the tie's elevation, on the scalp.
+  const Vec3 d = f.axes * Vec3(0, std::sin(p.tie_elevation), -std::cos(p.tie_elevation));
+  const Vec3 start = f.centre + 0.35 * d;
+  const std::optional<double> hit = bust.RayCast(start, -d, 0.35);
+  t.surface = hit ? Vec3(start - *hit * d) : Vec3(f.centre + 0.09 * d);
+  t.axis = SafeNormalized(bust.Normal(t.surface), d);
+  t.point = t.surface + (p.tie_radius + 0.003) * t.axis;
+  t.u = SafeNormalized(f.axes.col(0) - f.axes.col(0).dot(t.axis) * t.axis, t.axis.unitOrthogonal());
+  t.v = t.axis.cross(t.u);
+  t.bun_centre = t.surface + (p.bun_flatten * p.bun_radius + 0.004) * t.axis;
+  if (p.tie != Tie::kPonytail) return t;
+  // The tail leaves the tie between the axis and straight down, bends towards gravity over at
+  // most 2.5 cm and rests on the bust (its centre line kept a bundle radius off it). (Leaving
+  // along the axis and bending over stiffness / gravity, it stood 10 cm off the back of the head.)
+  const double bend = p.gravity / std::min(p.stiffness, 0.025);
+  const Vec3 gravity(0, -1, 0);
+  const double max_length = 1.6 * p.length_top + 0.05;
+  Vec3 pos = t.point, dir = SafeNormalized(t.axis + 0.8 * gravity, gravity), u = t.u;
+  t.tail.push_back(pos);
+  t.tail_u.push_back(u);
+  for (double s = kTailStep; s < max_length; s += kTailStep) {
+    dir = SafeNormalized(dir + kTailStep * bend * (gravity - gravity.dot(dir) * dir), gravity);
+    bool contact = false;
+    Vec3 next = Collide(bust, f, pos + kTailStep * dir, TailRadius(p, s) + 0.002, true, &contact);
+    if (next.y() < ModelBox::Origin().y() + 0.005) break;
+    dir = SafeNormalized(next - pos, dir);
+    pos = pos + kTailStep * dir;
+    u = SafeNormalized(u - u.dot(dir) * dir, dir.unitOrthogonal());
+    t.tail.push_back(pos);
+    t.tail_u.push_back(u);
   }
-  return out;
+  t.tail_v.resize(t.tail.size());
+  for (size_t k = 0; k < t.tail.size(); ++k) {
+    const Vec3 tangent = k + 1 < t.tail.size() ? Vec3(t.tail[k + 1] - t.tail[k]) : t.axis;
+    t.tail_v[k] = SafeNormalized(tangent.cross(t.tail_u[k]), t.v);
+  }
+  return t;
+}
+
+// A tied strand: runs over the scalp towards the tie, pulled taut (within 2 mm of its margin),
+// enters the bundle on the side it comes from (so strands do not cross there), then follows the
+// ponytail's tail at its own place in the bundle's cross-section, or coils around the bun from its
+// base to its top. *tie_arc = the arc length at the tie.
+std::vector<Vec3> GrowTiedLine(const HairstyleParams& p, const HeadFrame& f, const Bust& bust,
+                               const StrandPlan& plan, const TieGeometry& tie, Rng& rng, int points,
+                               double* tie_arc) {
+  constexpr double kStep = 0.003;
+  std::vector<Vec3> line{plan.root};
+  Vec3 pos = plan.root, dir = plan.direction;
+  double s = 0;
+  const double arrive = p.tie_radius + 0.008;
+  for (int k = 0; k < 500; ++k) {
+    const Vec3 to = tie.point - pos;
+    const double dist = to.norm();
+    if (dist < arrive) break;
+    const Vec3 normal = bust.Normal(pos);
+    const double w = SmoothStep(arrive, arrive + 0.03, dist);
+    const Vec3 straight = to / dist;
+    const Vec3 want = SafeNormalized(
+        w * SafeNormalized(Tangential(to, normal), straight) + (1 - w) * straight, straight);
+    dir = SafeNormalized(dir + 1.5 * want, want);
+    // Hair pulled back at ear height goes over the ear's root and behind it (over the ear proxy
+    // it made a bump, against the ear a loop).
+    const Vec3 l = f.Local(pos);
+    const Vec3 pull = TuckPull(f, pos, l, l.x() >= 0 ? 1 : -1);
+    if (pull.squaredNorm() > 0) dir = SafeNormalized(dir + 1.0 * pull, dir);
+    // The offset from the scalp builds up over the first 3 cm, as for free hair.
+    const double margin = 0.002 + (plan.margin - 0.002) * SmoothStep(0, 0.03, s);
+    bool contact = false;
+    Vec3 next = Collide(bust, f, pos + std::min(kStep, dist) * dir, margin, false, &contact);
+    const double sd = bust.SignedDistance(next);
+    if (!contact && dist > 0.03 && sd > margin + 0.002)
+      next -= (sd - margin - 0.002) * bust.Normal(next);
+    s += (next - pos).norm();
+    pos = next;
+    line.push_back(pos);
+  }
+  *tie_arc = s;
+  const Vec3 e = pos - tie.point;
+  const double phi = std::atan2(e.dot(tie.v), e.dot(tie.u));
+  const double rest = std::max(0.03, plan.length - s);
+  if (p.tie == Tie::kPonytail) {
+    const double rho = std::sqrt(rng.Uniform(0.02, 1.0));
+    for (size_t k = 0; k < tie.tail.size() && k * kTailStep <= rest; ++k) {
+      const double r = rho * TailRadius(p, k * kTailStep);
+      line.push_back(tie.tail[k] +
+                     r * (std::cos(phi) * tie.tail_u[k] + std::sin(phi) * tie.tail_v[k]));
+    }
+  } else {
+    // Bun: a spiral on a (flattened) sphere around the bun centre, from the base (next to the
+    // head) to near the top, wound so that its length is about the strand's remaining length.
+    const double r = p.bun_radius * (0.5 + 0.5 * std::sqrt(rng.Uniform()));
+    const double lat0 = -0.8, lat1 = rng.Uniform(0.9, 1.35);
+    const double turns = std::max(0.3, rest / (2 * M_PI * r * 0.8));
+    const int m = std::max(8, static_cast<int>(rest / kStep));
+    for (int k = 0; k <= m; ++k) {
+      const double t = static_cast<double>(k) / m;
+      const double theta = phi + 2 * M_PI * turns * t;
+      const double lat = lat0 + (lat1 - lat0) * t;
+      line.push_back(tie.bun_centre +
+                     r * std::cos(lat) * (std::cos(theta) * tie.u + std::sin(theta) * tie.v) +
+                     p.bun_flatten * r * std::sin(lat) * tie.axis);
+    }
+    *tie_arc = 1e9;  // no waves or curls on the coils
+  }
+  return Resample(line, points);
 }
 
 // Point of a polyline with equal spacing at arc length s (clamped to its ends).
@@ -408,10 +662,15 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
   // 1–2. Plans and centre lines.
   std::vector<StrandPlan> plans(n);
   std::vector<std::vector<Vec3>> centre(n);
+  std::optional<TieGeometry> tie;
+  if (p.tie != Tie::kNone) tie = MakeTie(p, frame, bust);
+  std::vector<double> effect_start(n, 0.0);  // arc length where waves and curls start (the tie)
   ParallelFor(0, n, [&](int64_t i) {
     Rng rng = Rng::ForTask(p.seed, static_cast<uint64_t>(i));
     plans[i] = PlanStrand(p, frame, roots[i], rng);
-    centre[i] = GrowCentreLine(p, frame, bust, plans[i], points);
+    centre[i] = plans[i].tied
+                    ? GrowTiedLine(p, frame, bust, plans[i], *tie, rng, points, &effect_start[i])
+                    : GrowCentreLine(p, frame, bust, plans[i], points);
   });
   std::vector<double> spacing(n);
   for (int i = 0; i < n; ++i) {
@@ -436,7 +695,10 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
         const double d = (roots[guides[c]].position - roots[i].position).squaredNorm();
         if (d < best) best = d, clump_of[i] = guides[c];
       }
-      if (best > 0.04 * 0.04 || plans[clump_of[i]].fringe != plans[i].fringe) clump_of[i] = -1;
+      // (Tied strands form their bundle already.)
+      if (best > 0.04 * 0.04 || plans[clump_of[i]].fringe != plans[i].fringe || plans[i].tied ||
+          plans[clump_of[i]].tied)
+        clump_of[i] = -1;
     });
   }
 
@@ -477,7 +739,8 @@ HairModel GenerateHairstyle(const HairstyleParams& params, const Bust& bust) {
         u = SafeNormalized(u - u.dot(t_j) * t_j, t_j.unitOrthogonal());
         const Vec3 v = t_j.cross(u);
         const double s = j * spacing[i];
-        const double ramp = SmoothStep(0, std::max(1e-3, p.curl_start), s);
+        const double ramp =
+            SmoothStep(effect_start[i], effect_start[i] + std::max(1e-3, p.curl_start), s);
         Vec3 offset = Vec3::Zero();
         if (radius > 0) {
           const double a = phase + 2 * M_PI * s / p.curl_pitch;

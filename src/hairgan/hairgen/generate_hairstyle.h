@@ -20,6 +20,12 @@
 //      in step) and curls (helix around the centre line, phase shared per clump).
 //   5. Frizz (smooth noise over arc length, knots 1.5 cm apart, growing towards the tip), then a
 //      final collision pass: no point lies closer than 1.5 mm to the bust surface.
+// Ties (params.tie): every strand but a fringe and the loose tendrils runs over the scalp to the
+// tie point at the back of the head (params.tie_elevation), enters the bundle on the side it comes
+// from, then follows the ponytail's hanging tail at its own place in the bundle, or coils around
+// the bun from its base to its top; it is still one polyline of points_per_strand points from its
+// root. Tucked hair (params.tuck) runs back above the ear and falls behind it. Short straight
+// hair stays within a thin shell over the head at every height (no wings).
 // Deterministic: the same params and bust give the same bytes, whatever the thread count (each
 // strand draws from Rng::ForTask(params.seed, strand)). Runs on ThreadCount() threads.
 #pragma once

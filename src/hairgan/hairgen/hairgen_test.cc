@@ -50,7 +50,11 @@ TEST(HairstyleParams, NamesRoundTripAndUnknownNamesThrow) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(static_cast<int>(ParsePart(PartName(static_cast<Part>(i)))), i);
     EXPECT_EQ(static_cast<int>(ParseFront(FrontName(static_cast<Front>(i)))), i);
+    EXPECT_EQ(static_cast<int>(ParseTie(TieName(static_cast<Tie>(i)))), i);
   }
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(static_cast<int>(ParseTuck(TuckName(static_cast<Tuck>(i)))), i);
+  EXPECT_THROW(ParseTie("braid"), InvalidArgument);
   EXPECT_THROW(ParseFamily("mohawk"), InvalidArgument);
   try {
     ParseFamily("mohawk");
@@ -61,7 +65,7 @@ TEST(HairstyleParams, NamesRoundTripAndUnknownNamesThrow) {
 }
 
 TEST(HairstyleParams, JsonRoundTripIsExact) {
-  for (int k = 0; k < 16; ++k) {
+  for (int k = 0; k < 3 * kFamilyCount; ++k) {
     const HairstyleParams p = TestParams(k);
     const nlohmann::json j = ToJson(p);
     const HairstyleParams q = HairstyleParamsFromJson(nlohmann::json::parse(j.dump()));
@@ -87,6 +91,32 @@ TEST(HairstyleParams, JsonErrorsNameTheField) {
   j = ToJson(TestParams(3));
   j["front"] = "mullet";
   EXPECT_THROW(HairstyleParamsFromJson(j), InvalidArgument);
+  j = ToJson(TestParams(3));
+  j["tie"] = "braid";
+  EXPECT_THROW(HairstyleParamsFromJson(j), InvalidArgument);
+  j = ToJson(TestParams(3));
+  j["tie_radius"] = 0.5;
+  EXPECT_THROW(HairstyleParamsFromJson(j), InvalidArgument);
+}
+
+// A manifest written before the variation fields existed reads with their defaults.
+TEST(HairstyleParams, JsonWithoutVariationFieldsReadsDefaults) {
+  Rng rng(8);
+  HairstyleParams p = RandomHairstyleParams(Family::kPonytail, rng);
+  p.sweep = 0.4;
+  p.tuck = Tuck::kBoth;
+  nlohmann::json j = ToJson(p);
+  for (const char* key : {"sweep", "asymmetry", "tuck", "tie", "tie_elevation", "tie_radius",
+                          "tail_radius", "bun_radius", "bun_flatten", "tendrils"})
+    ASSERT_EQ(j.erase(key), 1u) << key;
+  const HairstyleParams q = HairstyleParamsFromJson(j);
+  const HairstyleParams defaults;
+  EXPECT_EQ(q.tie, Tie::kNone);
+  EXPECT_EQ(q.tuck, Tuck::kNone);
+  EXPECT_EQ(q.sweep, 0.0);
+  EXPECT_EQ(q.tie_radius, defaults.tie_radius);
+  EXPECT_EQ(q.length_top, p.length_top);
+  EXPECT_EQ(q.family, Family::kPonytail);
 }
 
 TEST(HairstyleParams, RandomParamsPassCheckForEveryFamily) {
@@ -103,9 +133,13 @@ TEST(HairstyleParams, RandomParamsPassCheckForEveryFamily) {
 
 TEST(HairstyleParams, FamilyMixMatchesUscCounts) {
   const auto& mix = FamilyMix();
-  double total = 0;
-  for (double w : mix) total += w;
-  EXPECT_DOUBLE_EQ(total, 353.0);
+  double total = 0, usc = 0;
+  for (int f = 0; f < kFamilyCount; ++f) {
+    total += mix[f];
+    if (IsUscFamily(static_cast<Family>(f))) usc += mix[f];
+  }
+  EXPECT_DOUBLE_EQ(usc, 353.0);
+  EXPECT_DOUBLE_EQ(total, 493.0);
   Rng rng(11);
   const int draws = 40000;
   std::array<int, kFamilyCount> counts{};
@@ -113,8 +147,10 @@ TEST(HairstyleParams, FamilyMixMatchesUscCounts) {
   for (int f = 0; f < kFamilyCount; ++f)
     EXPECT_NEAR(counts[f] / double(draws), mix[f] / total, 0.01)
         << FamilyName(static_cast<Family>(f));
-  // §11: about 45 % short, 27 % medium, 28 % long; 39 % curly or wavy.
-  const double curly = (counts[5] + counts[6] + counts[7]) / double(draws);
+  // §11: among the USC families about 39 % curly or wavy.
+  int usc_draws = 0;
+  for (int f = 0; f < 8; ++f) usc_draws += counts[f];
+  const double curly = (counts[5] + counts[6] + counts[7]) / double(usc_draws);
   EXPECT_NEAR(curly, 0.38, 0.03);
 }
 
@@ -170,7 +206,8 @@ TEST_P(GeneratedHairstyle, SameBytesForSameSeedAndAnyThreadCount) {
   EXPECT_FALSE(SameBytes(a, GenerateHairstyle(other, TestBust())));
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, GeneratedHairstyle, ::testing::Range(0, 20));
+// Every family twice (k mod kFamilyCount), with the parts and fronts cycling.
+INSTANTIATE_TEST_SUITE_P(Seeds, GeneratedHairstyle, ::testing::Range(0, 2 * kFamilyCount));
 
 TEST(MirrorHairModel, FlipsXAndRoundTrips) {
   const HairModel model = GenerateHairstyle(TestParams(9, 200), TestBust());
@@ -230,27 +267,29 @@ TEST(GenerateHairstyle, FringeHangsOverForeheadAboveTheBrows) {
 }
 
 // Hair longer than the ears covers them: seen from the side, strands pass outside the ear, not
-// only outside the side of the head next to it. Per 4 mm cell of (y, z) over the right ear (where
-// the bust reaches beyond x = 9 cm: only the ear does) and over the head behind and in front of it,
-// the number of strands with a point outside the bust surface there. Measured on this long straight
-// style (3,000 strands): 3.0 per ear cell against 10.5 beside it (0.29); with the shell measured
-// from the bust alone, which pulled the hair into the creases around the ear, 0.9 against 11.9
-// (0.08). (On the test's bob both give about 0.3; on the bob of `hairgan hairstyles --seed 4242`,
-// whose renders showed the ear bare with the bust-only shell, 0.22 with it and 0.34 now.)
-TEST(GenerateHairstyle, HairLongerThanTheEarsCoversThem) {
+// only outside the side of the head next to it (StrandsOverEar below). Measured on this long
+// straight style (3,000 strands): 2.6 per ear cell against 12.7 beside it (0.20); with the shell
+// measured from the bust alone, which pulled the hair into the creases around the ear, the ear
+// cells had about a twelfth of the head cells' strands (0.08).
+// Strands per 4 mm (y, z) cell, seen from the side `side` (±1 = from +x / −x), that pass outside
+// the bust surface there: {over the ear, over the head beside it}. Ear cells are those where the
+// bust reaches more than 1.2 cm beyond the median reach of the window (only the ear does), head
+// cells those within 2 cm inside it to 5 mm beyond it.
+std::pair<double, double> StrandsOverEar(const HairModel& m, double side) {
   const Bust& bust = TestBust();
-  HairstyleParams p = TestParams(4, 3000);  // long straight
-  const HairModel m = GenerateHairstyle(p, bust);
   constexpr double kCell = 0.004, kY0 = 1.64, kY1 = 1.78, kZ0 = -0.09, kZ1 = 0.03;
   const int ny = static_cast<int>((kY1 - kY0) / kCell), nz = static_cast<int>((kZ1 - kZ0) / kCell);
   std::vector<double> outer(ny * nz, -1);
+  std::vector<double> reach;
   for (int i = 0; i < ny; ++i) {
     for (int k = 0; k < nz; ++k) {
-      const Eigen::Vector3d o(0.3, kY0 + (i + 0.5) * kCell, kZ0 + (k + 0.5) * kCell);
-      const std::optional<double> t = bust.RayCast(o, Eigen::Vector3d(-1, 0, 0), 0.3);
-      if (t) outer[i * nz + k] = 0.3 - *t;
+      const Eigen::Vector3d o(side * 0.3, kY0 + (i + 0.5) * kCell, kZ0 + (k + 0.5) * kCell);
+      const std::optional<double> t = bust.RayCast(o, Eigen::Vector3d(-side, 0, 0), 0.3);
+      if (t) outer[i * nz + k] = 0.3 - *t, reach.push_back(0.3 - *t);
     }
   }
+  std::nth_element(reach.begin(), reach.begin() + reach.size() / 2, reach.end());
+  const double median = reach[reach.size() / 2];
   std::vector<int> count(ny * nz, 0);
   for (const Strand& s : m.strands) {
     std::vector<char> seen(ny * nz, 0);
@@ -258,21 +297,27 @@ TEST(GenerateHairstyle, HairLongerThanTheEarsCoversThem) {
       const int i = static_cast<int>(std::floor((q.y() - kY0) / kCell));
       const int k = static_cast<int>(std::floor((q.z() - kZ0) / kCell));
       if (i < 0 || i >= ny || k < 0 || k >= nz || outer[i * nz + k] < 0) continue;
-      if (q.x() > outer[i * nz + k] && !seen[i * nz + k]) seen[i * nz + k] = 1, ++count[i * nz + k];
+      if (side * q.x() > outer[i * nz + k] && !seen[i * nz + k])
+        seen[i * nz + k] = 1, ++count[i * nz + k];
     }
   }
   double ear = 0, head = 0;
   int ear_cells = 0, head_cells = 0;
   for (int c = 0; c < ny * nz; ++c) {
-    if (outer[c] > 0.09)
+    if (outer[c] > median + 0.012)
       ear += count[c], ++ear_cells;
-    else if (outer[c] > 0.05)
+    else if (outer[c] > median - 0.02 && outer[c] < median + 0.005)
       head += count[c], ++head_cells;
   }
-  ASSERT_GT(ear_cells, 50);
-  ASSERT_GT(head_cells, 50);
-  ear /= ear_cells;
-  head /= head_cells;
+  EXPECT_GT(ear_cells, 50);
+  EXPECT_GT(head_cells, 50);
+  return {ear / std::max(1, ear_cells), head / std::max(1, head_cells)};
+}
+
+TEST(GenerateHairstyle, HairLongerThanTheEarsCoversThem) {
+  HairstyleParams p = TestParams(4, 3000);  // long straight
+  p.tuck = Tuck::kNone;
+  const auto [ear, head] = StrandsOverEar(GenerateHairstyle(p, TestBust()), 1);
   std::printf("strands per 4 mm cell over the ear %.1f, over the head beside it %.1f\n", ear, head);
   EXPECT_GT(ear, 0.2 * head);
 }
@@ -319,7 +364,8 @@ TEST(GenerateHairstyle, FamilyStatisticsNearUscTable) {
       all.strands.insert(all.strands.end(), m.strands.begin(), m.strands.end());
     }
     const StrandStatistics s = ComputeStrandStatistics(all);
-    const StrandStatistics t = UscClassStatistics(static_cast<Family>(f));
+    // (The USC row; for the families USC lacks, the figures of docs/hairgen.md.)
+    const StrandStatistics t = FamilyTargetStatistics(static_cast<Family>(f));
     const std::string name = FamilyName(static_cast<Family>(f));
     std::printf(
         "%-16s length cm %.1f/%.1f/%.1f vs %.0f/%.0f/%.0f, tip y %.2f/%.2f/%.2f vs "
@@ -336,6 +382,156 @@ TEST(GenerateHairstyle, FamilyStatisticsNearUscTable) {
     EXPECT_LE(s.tip_y[1], t.tip_y[2] + dy) << name;
     EXPECT_NEAR(s.abs_x_p90_cm, t.abs_x_p90_cm, 6.0) << name;
     EXPECT_LE(s.abs_x_p90_cm, 17.0) << name;
+  }
+}
+
+// Fringes are a minority option: the share of sampled params with a fringe is the configured one
+// (over the mix; families that cannot have one are counted too).
+TEST(HairstyleParams, FringeFrequencyAsConfigured) {
+  for (double fraction : {kDefaultFringeFraction, 0.4}) {
+    SampleOptions options;
+    options.fringe_fraction = fraction;
+    Rng rng(21);
+    const int draws = 20000;
+    int fringes = 0;
+    for (int i = 0; i < draws; ++i) {
+      const HairstyleParams p = SampleHairstyleParams(rng, options);
+      if (p.front == Front::kFringe) {
+        ++fringes;
+        EXPECT_TRUE(FamilyAllowsFringe(p.family)) << FamilyName(p.family);
+      }
+    }
+    std::printf("fringe fraction %.3f (configured %.2f)\n", fringes / double(draws), fraction);
+    EXPECT_NEAR(fringes / double(draws), fraction, 0.01);
+  }
+  SampleOptions bad;
+  bad.fringe_fraction = 1.5;
+  Rng rng(1);
+  EXPECT_THROW(SampleHairstyleParams(rng, bad), InvalidArgument);
+}
+
+// A visible part: strands rooted on top within 3 cm of the part line, in front of the crown, lean
+// away from it: 2 cm along the strand their x has moved away from the part line, on both sides.
+TEST(GenerateHairstyle, StrandsLeanAwayFromThePart) {
+  for (double offset : {0.0, 0.035, -0.035}) {
+    HairstyleParams p = TestParams(3, 3000);  // shoulder length
+    p.part = offset == 0 ? Part::kCentre : Part::kSide;
+    p.part_offset = offset;
+    p.front = Front::kNatural;
+    p.sweep = 0;
+    const HairModel m = GenerateHairstyle(p, TestBust());
+    int away[2] = {0, 0}, total[2] = {0, 0};
+    for (const Strand& s : m.strands) {
+      const double dx = s[0].x() - offset;
+      if (s[0].y() < 1.83 || s[0].z() < -0.03 || s[0].z() > 0.06 || std::abs(dx) > 0.03 ||
+          std::abs(dx) < 0.002)
+        continue;
+      double arc = 0;
+      size_t j = 1;
+      while (j + 1 < s.size() && arc < 0.02) arc += (s[j] - s[j - 1]).norm(), ++j;
+      const int side = dx > 0 ? 1 : 0;
+      ++total[side];
+      if ((s[j].x() - s[0].x()) * (dx > 0 ? 1 : -1) > 0.002) ++away[side];
+    }
+    std::printf(
+        "part at x = %+.3f: %d/%d strands on the +x side and %d/%d on the -x side lean "
+        "away\n",
+        offset, away[1], total[1], away[0], total[0]);
+    for (int side = 0; side < 2; ++side) {
+      ASSERT_GT(total[side], 30) << offset;
+      EXPECT_GT(away[side], 0.9 * total[side]) << "part at " << offset << ", side " << side;
+    }
+  }
+}
+
+// Ties gather the hair: a ponytail's tips hang together behind the head near the mid-plane, a
+// bun's lie together high on it; loose long hair of the same length does neither.
+TEST(GenerateHairstyle, TiesGatherTheHair) {
+  auto tips = [](const HairstyleParams& p) {
+    std::vector<Eigen::Vector3d> out;
+    for (const Strand& s : GenerateHairstyle(p, TestBust()).strands)
+      out.push_back(s.back().cast<double>());
+    return out;
+  };
+  // Share of tips behind the head (z < −6 cm) within 5 cm of the mid-plane.
+  auto behind = [](const std::vector<Eigen::Vector3d>& points) {
+    int n = 0;
+    for (const Eigen::Vector3d& q : points) n += (std::abs(q.x()) < 0.05 && q.z() < -0.06) ? 1 : 0;
+    return n / double(points.size());
+  };
+  // Share of tips within 6 cm of their median point, and that median.
+  auto together = [](const std::vector<Eigen::Vector3d>& points) {
+    Eigen::Vector3d median;
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> c;
+      for (const Eigen::Vector3d& q : points) c.push_back(q[k]);
+      std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+      median[k] = c[c.size() / 2];
+    }
+    int near = 0;
+    for (const Eigen::Vector3d& q : points) near += (q - median).norm() < 0.06 ? 1 : 0;
+    return std::make_pair(near / double(points.size()), median);
+  };
+  Rng rng(31);
+  HairstyleParams pony = RandomHairstyleParams(Family::kPonytail, rng);
+  pony.strand_count = 1500;
+  pony.tendrils = 0;
+  pony.front = Front::kNatural;
+  pony.tie_elevation = 0.3;
+  HairstyleParams loose = pony;
+  loose.tie = Tie::kNone;
+  HairstyleParams bun = RandomHairstyleParams(Family::kBun, rng);
+  bun.strand_count = 1500;
+  bun.tendrils = 0;
+  bun.front = Front::kNatural;
+  const double pony_share = behind(tips(pony)), loose_share = behind(tips(loose));
+  const auto [bun_share, bun_median] = together(tips(bun));
+  std::printf(
+      "tips behind the head within 5 cm of the mid-plane: ponytail %.2f, loose %.2f; bun "
+      "tips within 6 cm of their median %.2f (median y %.3f)\n",
+      pony_share, loose_share, bun_share, bun_median.y());
+  EXPECT_GT(pony_share, 0.9);
+  EXPECT_LT(loose_share, 0.5);
+  EXPECT_GT(bun_share, 0.9);
+  EXPECT_GT(bun_median.y(), 1.80);  // up on the head
+}
+
+// Hair tucked behind one ear leaves that ear bare and covers the other.
+TEST(GenerateHairstyle, TuckedHairLeavesTheEarBare) {
+  HairstyleParams p = TestParams(4, 3000);  // long straight
+  p.front = Front::kNatural;
+  p.tuck = Tuck::kPlusX;
+  const HairModel m = GenerateHairstyle(p, TestBust());
+  const double tucked = StrandsOverEar(m, 1).first, loose = StrandsOverEar(m, -1).first;
+  std::printf("strands per 4 mm cell over the tucked ear %.2f, over the other %.2f\n", tucked,
+              loose);
+  EXPECT_LT(tucked, 0.4 * loose);
+  EXPECT_GT(loose, 1.0);
+}
+
+// No wings on short cuts: below the top of the ears, hair of the short families stays close to the
+// head (short stiff strands left free there stood out sideways and behind the nape).
+TEST(GenerateHairstyle, ShortCutsHaveNoWings) {
+  const std::vector<Eigen::Vector3d> marks = TestBust().Landmarks();
+  const double ear_top = std::max(marks[0].y(), marks[16].y()) + 0.02;
+  for (Family family :
+       {Family::kVeryShortCrop, Family::kShortLayered, Family::kBuzzCut, Family::kSlickedBack}) {
+    int far = 0, low = 0;
+    for (int k = 0; k < 3; ++k) {
+      Rng rng = Rng::ForTask(55, static_cast<int>(family) * 10 + k);
+      HairstyleParams p = RandomHairstyleParams(family, rng);
+      p.strand_count = 800;
+      p.points_per_strand = 40;
+      for (const Strand& s : GenerateHairstyle(p, TestBust()).strands)
+        for (const Eigen::Vector3f& q : s) {
+          if (q.y() > ear_top) continue;
+          ++low;
+          far += TestBust().SignedDistance(q.cast<double>()) > 0.025 ? 1 : 0;
+        }
+    }
+    std::printf("%-16s points below the ear tops more than 2.5 cm off the head: %.2f %%\n",
+                FamilyName(family).c_str(), 100.0 * far / std::max(1, low));
+    EXPECT_LT(far, 0.03 * low) << FamilyName(family);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "hairgan/hairgen/hairstyle_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -9,11 +10,25 @@ namespace hairgan {
 
 namespace {
 
-const char* const kFamilyNames[kFamilyCount] = {"very_short_crop", "short_layered", "bob",
-                                                "shoulder_length", "long_straight", "long_wavy",
-                                                "loose_curls",     "tight_curls"};
+const char* const kFamilyNames[kFamilyCount] = {"very_short_crop",
+                                                "short_layered",
+                                                "bob",
+                                                "shoulder_length",
+                                                "long_straight",
+                                                "long_wavy",
+                                                "loose_curls",
+                                                "tight_curls",
+                                                "buzz_cut",
+                                                "slicked_back",
+                                                "side_swept",
+                                                "ponytail",
+                                                "bun",
+                                                "updo",
+                                                "afro"};
 const char* const kPartNames[3] = {"centre", "side", "none"};
 const char* const kFrontNames[3] = {"natural", "fringe", "swept_back"};
+const char* const kTieNames[3] = {"none", "ponytail", "bun"};
+const char* const kTuckNames[4] = {"none", "plus_x", "minus_x", "both"};
 
 template <typename E, int N>
 E ParseName(const std::string& name, const char* const (&names)[N], const char* what) {
@@ -56,15 +71,29 @@ Family ParseFamily(const std::string& name) {
 }
 Part ParsePart(const std::string& name) { return ParseName<Part>(name, kPartNames, "part"); }
 Front ParseFront(const std::string& name) { return ParseName<Front>(name, kFrontNames, "front"); }
+std::string TieName(Tie tie) { return kTieNames[static_cast<int>(tie)]; }
+std::string TuckName(Tuck tuck) { return kTuckNames[static_cast<int>(tuck)]; }
+Tie ParseTie(const std::string& name) { return ParseName<Tie>(name, kTieNames, "tie"); }
+Tuck ParseTuck(const std::string& name) { return ParseName<Tuck>(name, kTuckNames, "tuck"); }
 
 const std::array<double, kFamilyCount>& FamilyMix() {
   // USC-HairSalon class counts (DESIGN.md §11): crop ← extra-short straight, layered ← short
   // straight, bob ← medium straight, shoulder ← long straight, long straight ← extra-long + longest
   // straight, long wavy ← long + extra-long curly, loose curls ← medium curly, tight curls ← short
-  // curly.
-  static const std::array<double, kFamilyCount> mix = {20, 110, 28, 29, 27 + 5, 27 + 23, 65, 19};
+  // curly. Then the styles USC lacks, on the same scale (docs/hairgen.md, "Families and the mix"):
+  // buzz 20, slicked back 15, side swept 25, ponytail 30, bun 18, updo 12, afro 20.
+  static const std::array<double, kFamilyCount> mix = {20, 110, 28, 29, 27 + 5, 27 + 23, 65, 19,
+                                                       20, 15,  25, 30, 18,     12,      20};
   return mix;
 }
+
+bool IsUscFamily(Family family) { return static_cast<int>(family) < 8; }
+
+bool FamilyAllowsFringe(Family family) {
+  return family != Family::kBuzzCut && family != Family::kSlickedBack && family != Family::kAfro;
+}
+
+void SampleOptions::Check() const { CheckRange(fringe_fraction, 0, 1, "fringe_fraction"); }
 
 LengthRange FamilyLengthRange(Family family) {
   // Bounds of the random draws below plus clumping/curl/frizz slack; fringe strands may be short.
@@ -82,9 +111,22 @@ LengthRange FamilyLengthRange(Family family) {
     case Family::kLongWavy:
       return {0.01, 1.20};
     case Family::kLooseCurls:
-      return {0.01, 0.80};
+      return {0.01, 0.90};
     case Family::kTightCurls:
       return {0.01, 0.60};
+    case Family::kBuzzCut:
+      return {0.002, 0.04};
+    case Family::kSlickedBack:
+      return {0.005, 0.40};
+    case Family::kSideSwept:
+      return {0.01, 0.55};
+    case Family::kPonytail:
+      return {0.01, 1.00};
+    case Family::kBun:
+    case Family::kUpdo:
+      return {0.01, 0.90};
+    case Family::kAfro:
+      return {0.005, 0.75};
   }
   return {0, 0};
 }
@@ -104,7 +146,7 @@ void HairstyleParams::Check() const {
   CheckRange(fringe_length, 0.02, 0.2, "fringe_length");
   CheckRange(fringe_width, 0.3, 1.4, "fringe_width");
   CheckRange(part_offset, -0.06, 0.06, "part_offset");
-  CheckRange(lift, 0, 1.2, "lift");
+  CheckRange(lift, 0, 1.5, "lift");
   CheckRange(volume, 0, 0.08, "volume");
   CheckRange(gravity, 0, 3, "gravity");
   CheckRange(stiffness, 1e-3, 1, "stiffness");
@@ -117,20 +159,54 @@ void HairstyleParams::Check() const {
   CheckRange(clump_strength, 0, 1, "clump_strength");
   CheckRange(clump_start, 0, 0.999, "clump_start");
   CheckRange(frizz, 0, 0.02, "frizz");
+  CheckRange(sweep, -1, 1, "sweep");
+  CheckRange(asymmetry, -0.5, 0.5, "asymmetry");
+  CheckRange(static_cast<int>(tuck), 0, 3, "tuck");
+  CheckRange(static_cast<int>(tie), 0, 2, "tie");
+  CheckRange(tie_elevation, -0.45, 1.5, "tie_elevation");
+  CheckRange(tie_radius, 0.004, 0.03, "tie_radius");
+  CheckRange(tail_radius, 0.004, 0.06, "tail_radius");
+  CheckRange(bun_radius, 0.015, 0.07, "bun_radius");
+  CheckRange(bun_flatten, 0.3, 1, "bun_flatten");
+  CheckRange(tendrils, 0, 0.6, "tendrils");
 }
 
 Family SampleFamily(Rng& rng) { return static_cast<Family>(Pick(FamilyMix(), rng)); }
 
-HairstyleParams RandomHairstyleParams(Family family, Rng& rng) {
+namespace {
+
+// Share of the mix's weight on families that may have a fringe.
+double FringeEligibleShare() {
+  double all = 0, eligible = 0;
+  for (int f = 0; f < kFamilyCount; ++f) {
+    all += FamilyMix()[f];
+    if (FamilyAllowsFringe(static_cast<Family>(f))) eligible += FamilyMix()[f];
+  }
+  return eligible / all;
+}
+
+double Sign(double x) { return x >= 0 ? 1 : -1; }
+
+}  // namespace
+
+HairstyleParams RandomHairstyleParams(Family family, Rng& rng, const SampleOptions& options) {
+  options.Check();
   HairstyleParams p;
   p.family = family;
   p.seed = rng.NextU64();
-  // Part and front: side parts are the most common, no part mostly for crops and curls.
+  // Part: side parts are the most common, no part mostly for crops and curls.
   const bool curly = family == Family::kLooseCurls || family == Family::kTightCurls;
   const bool cropped = family == Family::kVeryShortCrop;
   p.part =
       static_cast<Part>(Pick(std::array<double, 3>{0.3, 0.45, cropped || curly ? 0.5 : 0.25}, rng));
-  p.front = static_cast<Front>(Pick(std::array<double, 3>{0.45, 0.3, cropped ? 0.4 : 0.2}, rng));
+  // Front: a fringe with the configured share over the mix (a minority option); otherwise natural
+  // or, less often, swept back.
+  const bool fringe = FamilyAllowsFringe(family) &&
+                      rng.Bernoulli(std::min(1.0, options.fringe_fraction / FringeEligibleShare()));
+  const double swept_back = cropped ? 0.45 : family == Family::kShortLayered ? 0.3 : 0.15;
+  p.front = fringe                      ? Front::kFringe
+            : rng.Bernoulli(swept_back) ? Front::kSweptBack
+                                        : Front::kNatural;
   p.part_offset =
       p.part == Part::kSide ? (rng.Bernoulli(0.5) ? 1 : -1) * rng.Uniform(0.02, 0.045) : 0;
   p.fringe_width = rng.Uniform(0.55, 1.0);
@@ -141,6 +217,13 @@ HairstyleParams RandomHairstyleParams(Family family, Rng& rng) {
   p.clump_start = rng.Uniform(0.3, 0.7);
   p.curl_start = rng.Uniform(0.02, 0.06);
   p.gravity = rng.Uniform(0.8, 1.2);
+  // Volume from flat to big: a quarter of the styles lie flat, a fifth are big.
+  const double volume_draw = rng.Uniform();
+  const double volume_scale = volume_draw < 0.25 ? 0.4 : volume_draw > 0.8 ? 1.7 : 1.0;
+  // Variation draws (used by the families that take them).
+  const double u_tuck = rng.Uniform(), u_tuck_side = rng.Uniform();
+  const double u_sweep = rng.Uniform(), sweep_amount = rng.Uniform(0.25, 0.6);
+  const double u_asym = rng.Uniform(), asym_amount = rng.Uniform(-0.15, 0.15);
   switch (family) {
     case Family::kVeryShortCrop:
       p.length_top = rng.Uniform(0.08, 0.16);
@@ -186,21 +269,22 @@ HairstyleParams RandomHairstyleParams(Family family, Rng& rng) {
       p.stiffness = rng.Uniform(0.03, 0.07);
       break;
     case Family::kLongStraight:
-      p.length_top = rng.Uniform(0.55, 0.75);
-      p.cut_y = rng.Uniform(1.30, 1.46);
+      // To the chest (cut 1.33–1.42 m) or the mid-back (1.24–1.33 m; the box ends at 1.22 m).
+      p.length_top = rng.Uniform(0.55, 0.85);
+      p.cut_y = rng.Uniform(1.24, 1.42);
       p.cut_u_shape = rng.Uniform(0, 0.06);
       p.length_nape = rng.Uniform(0.85, 1.0);
-      p.length_side = rng.Uniform(0.35, 0.75);
-      p.length_front = rng.Uniform(0.2, 0.6);
+      p.length_side = rng.Uniform(0.45, 0.9);
+      p.length_front = rng.Uniform(0.3, 0.8);
       p.fringe_length = rng.Uniform(0.06, 0.12);
       p.lift = rng.Uniform(0.1, 0.3);
-      p.volume = rng.Uniform(0.012, 0.028);
+      p.volume = rng.Uniform(0.01, 0.026);
       p.stiffness = rng.Uniform(0.03, 0.06);
       p.frizz = rng.Uniform(0.0002, 0.001);
       break;
     case Family::kLongWavy:
-      p.length_top = rng.Uniform(0.45, 0.7);
-      p.cut_y = rng.Uniform(1.28, 1.48);
+      p.length_top = rng.Uniform(0.45, 0.8);
+      p.cut_y = rng.Uniform(1.26, 1.48);
       p.cut_u_shape = rng.Uniform(0, 0.05);
       p.length_side = rng.Uniform(0.45, 0.9);
       p.length_front = rng.Uniform(0.3, 0.8);
@@ -243,13 +327,150 @@ HairstyleParams RandomHairstyleParams(Family family, Rng& rng) {
       p.clump_count = static_cast<int>(rng.Uniform(400, 900));
       p.frizz = rng.Uniform(0.001, 0.003);
       break;
+    case Family::kBuzzCut:
+      // Clipper length all over, combed radially from the whorl, lying on the scalp.
+      p.part = Part::kNone;
+      p.part_offset = 0;
+      p.front = Front::kNatural;
+      p.length_top = rng.Uniform(0.006, 0.02);
+      p.length_nape = rng.Uniform(0.5, 1.0);
+      p.length_side = rng.Uniform(0.5, 1.0);
+      p.lift = rng.Uniform(0.03, 0.12);
+      p.volume = 0;
+      p.stiffness = rng.Uniform(0.02, 0.05);
+      p.clump_strength = rng.Uniform(0.0, 0.1);
+      p.frizz = rng.Uniform(0.0001, 0.0004);
+      break;
+    case Family::kSlickedBack:
+      // Everything combed back over the top; sleek (strong clumps, little frizz).
+      p.part = rng.Bernoulli(0.6) ? Part::kNone : Part::kSide;
+      if (p.part == Part::kNone) p.part_offset = 0;
+      if (p.part_offset == 0 && p.part == Part::kSide) p.part_offset = 0.03;
+      p.front = Front::kSweptBack;
+      p.tuck = Tuck::kBoth;  // the sides go back above and behind the ears
+      p.length_top = rng.Uniform(0.12, 0.24);
+      p.length_nape = rng.Uniform(0.5, 0.9);
+      p.length_side = rng.Uniform(0.45, 0.8);
+      p.length_front = rng.Uniform(0.9, 1.2);
+      p.lift = rng.Uniform(0.05, 0.2);
+      p.volume = rng.Uniform(0.003, 0.012);
+      p.stiffness = rng.Uniform(0.05, 0.1);
+      p.clump_strength = rng.Uniform(0.5, 0.8);
+      p.frizz = rng.Uniform(0.0001, 0.0005);
+      break;
+    case Family::kSideSwept:
+      // A deep side part; the top swept across the forehead to the other side, which is longer.
+      p.part = Part::kSide;
+      p.part_offset = (rng.Bernoulli(0.5) ? 1 : -1) * rng.Uniform(0.04, 0.055);
+      if (p.front == Front::kSweptBack) p.front = Front::kNatural;
+      p.length_top = rng.Uniform(0.16, 0.32);
+      p.length_nape = rng.Uniform(0.6, 1.0);
+      p.length_side = rng.Uniform(0.5, 1.0);
+      p.length_front = rng.Uniform(0.7, 1.1);
+      p.cut_y = rng.Bernoulli(0.4) ? rng.Uniform(1.52, 1.62) : 0;
+      p.fringe_length = rng.Uniform(0.06, 0.12);
+      p.lift = rng.Uniform(0.1, 0.3);
+      p.volume = rng.Uniform(0.006, 0.02);
+      p.stiffness = rng.Uniform(0.04, 0.09);
+      p.sweep = -Sign(p.part_offset) * rng.Uniform(0.5, 1.0);
+      p.asymmetry = Sign(p.sweep) * rng.Uniform(0.15, 0.4);
+      break;
+    case Family::kPonytail:
+      p.tie = Tie::kPonytail;
+      p.length_top = rng.Uniform(0.35, 0.7);
+      p.length_nape = rng.Uniform(0.9, 1.0);
+      p.length_side = rng.Uniform(0.9, 1.0);
+      p.length_front = rng.Uniform(0.9, 1.0);
+      p.tie_elevation = rng.Uniform(-0.3, 1.1);  // low at the nape to high on the crown
+      p.tie_radius = rng.Uniform(0.007, 0.013);
+      p.tail_radius = rng.Uniform(0.012, 0.03);
+      p.tendrils = rng.Bernoulli(0.5) ? 0 : rng.Uniform(0.03, 0.15);
+      p.fringe_length = rng.Uniform(0.06, 0.12);
+      p.lift = rng.Uniform(0.0, 0.1);
+      p.volume = rng.Uniform(0.002, 0.01);
+      p.stiffness = rng.Uniform(0.04, 0.08);
+      if (rng.Bernoulli(0.3)) {
+        p.wave_amplitude = rng.Uniform(0.004, 0.012);
+        p.wave_period = rng.Uniform(0.05, 0.1);
+      } else if (rng.Bernoulli(0.2)) {
+        p.curl_radius = rng.Uniform(0.005, 0.01);
+        p.curl_pitch = rng.Uniform(0.04, 0.07);
+      }
+      break;
+    case Family::kBun:
+    case Family::kUpdo:
+      p.tie = Tie::kBun;
+      p.length_top = rng.Uniform(0.3, 0.6);
+      p.length_nape = rng.Uniform(0.9, 1.0);
+      p.length_side = rng.Uniform(0.9, 1.0);
+      p.length_front = rng.Uniform(0.9, 1.0);
+      p.tie_radius = rng.Uniform(0.008, 0.014);
+      p.fringe_length = rng.Uniform(0.06, 0.12);
+      p.lift = rng.Uniform(0.0, 0.1);
+      p.stiffness = rng.Uniform(0.04, 0.08);
+      if (family == Family::kBun) {
+        // A high bun or top knot.
+        p.tie_elevation = rng.Uniform(0.7, 1.4);
+        p.bun_radius = rng.Uniform(0.03, 0.05);
+        p.bun_flatten = rng.Uniform(0.7, 1.0);
+        p.tendrils = rng.Bernoulli(0.6) ? 0 : rng.Uniform(0.03, 0.12);
+        p.volume = rng.Uniform(0.002, 0.01);
+      } else {
+        // A low chignon, softly lifted on top, loose strands framing the face.
+        p.tie_elevation = rng.Uniform(-0.35, 0.15);
+        p.bun_radius = rng.Uniform(0.03, 0.045);
+        p.bun_flatten = rng.Uniform(0.4, 0.7);
+        p.tendrils = rng.Uniform(0.08, 0.25);
+        p.volume = rng.Uniform(0.008, 0.025);
+        if (rng.Bernoulli(0.5)) {
+          p.wave_amplitude = rng.Uniform(0.004, 0.01);
+          p.wave_period = rng.Uniform(0.05, 0.1);
+        }
+      }
+      break;
+    case Family::kAfro:
+      // Coils standing out from the scalp: a rounded volume, shortest on the crown (the box ends
+      // 6 cm above the head), widest at the sides.
+      p.part = rng.Bernoulli(0.85) ? Part::kNone : Part::kCentre;
+      p.part_offset = 0;
+      p.front = Front::kNatural;
+      p.length_top = rng.Uniform(0.2, 0.3);
+      p.length_nape = rng.Uniform(1.0, 1.3);
+      p.length_side = rng.Uniform(1.0, 1.5);
+      p.length_front = rng.Uniform(0.5, 0.8);
+      p.lift = rng.Uniform(1.1, 1.45);
+      p.gravity = rng.Uniform(0.1, 0.35);
+      p.stiffness = rng.Uniform(0.3, 0.8);
+      p.volume = rng.Uniform(0.045, 0.065);  // how far the coils stand out (the box allows 6 cm)
+      p.curl_radius = rng.Uniform(0.003, 0.005);
+      p.curl_pitch = rng.Uniform(0.008, 0.014);
+      p.curl_start = rng.Uniform(0.0, 0.01);
+      p.clump_strength = rng.Uniform(0.3, 0.6);
+      p.clump_count = static_cast<int>(rng.Uniform(800, 1500));
+      p.frizz = rng.Uniform(0.002, 0.004);
+      break;
   }
+  p.volume = std::min(0.08, p.volume * volume_scale);
+  // Variations of the free-falling medium and long families: front hair tucked behind one or both
+  // ears (a quarter), the top swept sideways towards the heavier side of a side part, a little
+  // length asymmetry.
+  const bool medium_or_long = family == Family::kBob || family == Family::kShoulderLength ||
+                              family == Family::kLongStraight || family == Family::kLongWavy ||
+                              family == Family::kSideSwept || family == Family::kLooseCurls;
+  if (medium_or_long && u_tuck < 0.25)
+    p.tuck = u_tuck_side < 0.35 ? Tuck::kPlusX : u_tuck_side < 0.7 ? Tuck::kMinusX : Tuck::kBoth;
+  if (p.tie == Tie::kNone && p.part == Part::kSide && p.sweep == 0 && u_sweep < 0.25 &&
+      family != Family::kBuzzCut && family != Family::kAfro)
+    p.sweep = -Sign(p.part_offset) * sweep_amount;
+  if (p.tie == Tie::kNone && p.asymmetry == 0 && u_asym < 0.15 && family != Family::kBuzzCut &&
+      family != Family::kAfro)
+    p.asymmetry = asym_amount;
   return p;
 }
 
-HairstyleParams SampleHairstyleParams(Rng& rng) {
+HairstyleParams SampleHairstyleParams(Rng& rng, const SampleOptions& options) {
   const Family family = SampleFamily(rng);
-  return RandomHairstyleParams(family, rng);
+  return RandomHairstyleParams(family, rng, options);
 }
 
 nlohmann::json ToJson(const HairstyleParams& p) {
@@ -284,6 +505,16 @@ nlohmann::json ToJson(const HairstyleParams& p) {
   j["clump_strength"] = p.clump_strength;
   j["clump_start"] = p.clump_start;
   j["frizz"] = p.frizz;
+  j["sweep"] = p.sweep;
+  j["asymmetry"] = p.asymmetry;
+  j["tuck"] = TuckName(p.tuck);
+  j["tie"] = TieName(p.tie);
+  j["tie_elevation"] = p.tie_elevation;
+  j["tie_radius"] = p.tie_radius;
+  j["tail_radius"] = p.tail_radius;
+  j["bun_radius"] = p.bun_radius;
+  j["bun_flatten"] = p.bun_flatten;
+  j["tendrils"] = p.tendrils;
   return j;
 }
 
@@ -343,6 +574,20 @@ HairstyleParams HairstyleParamsFromJson(const nlohmann::json& j) {
   p.clump_strength = num("clump_strength");
   p.clump_start = num("clump_start");
   p.frizz = num("frizz");
+  // Variations: optional (a manifest written before they existed has none; defaults then).
+  auto optional_num = [&](const char* key, double fallback) {
+    return j.contains(key) ? num(key) : fallback;
+  };
+  p.sweep = optional_num("sweep", p.sweep);
+  p.asymmetry = optional_num("asymmetry", p.asymmetry);
+  if (j.contains("tuck")) p.tuck = ParseTuck(str("tuck"));
+  if (j.contains("tie")) p.tie = ParseTie(str("tie"));
+  p.tie_elevation = optional_num("tie_elevation", p.tie_elevation);
+  p.tie_radius = optional_num("tie_radius", p.tie_radius);
+  p.tail_radius = optional_num("tail_radius", p.tail_radius);
+  p.bun_radius = optional_num("bun_radius", p.bun_radius);
+  p.bun_flatten = optional_num("bun_flatten", p.bun_flatten);
+  p.tendrils = optional_num("tendrils", p.tendrils);
   p.Check();
   return p;
 }

@@ -16,19 +16,27 @@
 
 namespace hairgan {
 
-// Hairstyle families. Each maps onto one or two classes of the USC-HairSalon table in DESIGN.md §11
-// (noted after each); the sampling mix of SampleHairstyleParams follows that table's class counts.
+// Hairstyle families. The first eight map onto one or two classes of the USC-HairSalon table in
+// DESIGN.md §11 (noted after each); the others are styles that portraits show and the USC database
+// lacks (FamilyMix gives their weights and docs/hairgen.md why).
 enum class Family {
   kVeryShortCrop = 0,  // extra-short straight (20 of the USC styles)
   kShortLayered,       // short straight (110): shorter at nape and sides, tips near the ears
   kBob,                // medium straight (28): cut at chin height, optionally A-line
   kShoulderLength,     // long straight (29): cut at the shoulders
-  kLongStraight,       // extra-long + longest straight (27 + 5): below the shoulders, on the back
+  kLongStraight,       // extra-long + longest straight (27 + 5): to the chest or the mid-back
   kLongWavy,           // long + extra-long curly (27 + 23): long, planar waves
-  kLooseCurls,         // medium curly (65): helical curls of 8–15 mm radius
-  kTightCurls,         // short curly (19): tight helical curls of 3–7 mm radius, big volume
+  kLooseCurls,         // medium curly (65): helical curls of 6–12 mm radius
+  kTightCurls,         // short curly (19): tight helical curls of 3.5–5 mm radius, big volume
+  kBuzzCut,            // 0.5–2 cm all over, lying flat on the scalp
+  kSlickedBack,        // everything combed back over the top, flat and sleek, tips at the nape
+  kSideSwept,          // deep side part, the top swept across the forehead, one side longer
+  kPonytail,           // gathered to a tie at the back (nape to crown), hanging from it
+  kBun,                // gathered to a tie high on the back or the top, coiled in a bun there
+  kUpdo,               // gathered low at the back into a flat chignon, loose face-framing tendrils
+  kAfro,               // coily hair standing out from the scalp in a rounded volume
 };
-constexpr int kFamilyCount = 8;
+constexpr int kFamilyCount = 15;
 
 // Where the hair parts on top of the head.
 enum class Part { kCentre = 0, kSide, kNone };
@@ -38,18 +46,48 @@ enum class Front {
   kFringe,       // bangs: front hair combed forward, hanging over the forehead, above the eyes
   kSweptBack,    // front hair combed back over the top, lifted
 };
+// What a tie does with the gathered hair (families kPonytail, kBun, kUpdo set it).
+enum class Tie {
+  kNone = 0,  // no tie: every strand grows freely from its root
+  kPonytail,  // strands run over the scalp to the tie point, then hang from it in one bundle
+  kBun,       // strands run over the scalp to the tie point, then coil around a bun on it
+};
+// Which side's front hair is tucked behind the ear (+x is the person's left).
+enum class Tuck { kNone = 0, kPlusX, kMinusX, kBoth };
 
 std::string FamilyName(Family family);  // "very_short_crop", "short_layered", "bob", ...
 std::string PartName(Part part);        // "centre", "side", "none"
 std::string FrontName(Front front);     // "natural", "fringe", "swept_back"
+std::string TieName(Tie tie);           // "none", "ponytail", "bun"
+std::string TuckName(Tuck tuck);        // "none", "plus_x", "minus_x", "both"
 // Inverse of the above; throw InvalidArgument naming the value and listing the valid names.
 Family ParseFamily(const std::string& name);
 Part ParsePart(const std::string& name);
 Front ParseFront(const std::string& name);
+Tie ParseTie(const std::string& name);
+Tuck ParseTuck(const std::string& name);
 
-// Relative sampling weights of the families (USC-HairSalon class counts, DESIGN.md §11), indexed by
-// static_cast<int>(Family). They sum to 353.
+// Relative sampling weights of the families, indexed by static_cast<int>(Family): the USC-HairSalon
+// class counts (DESIGN.md §11) for the first eight (they sum to 353), then the new families'
+// weights on the same scale (they sum to 140; docs/hairgen.md gives the reasons). Total 493.
 const std::array<double, kFamilyCount>& FamilyMix();
+// True for the eight families that stand for USC-HairSalon classes (UscClassStatistics).
+bool IsUscFamily(Family family);
+// True when the family may have a fringe (not buzz cuts, slicked-back hair and afros).
+bool FamilyAllowsFringe(Family family);
+
+// Default share of sampled hairstyles with a fringe (Front::kFringe): a minority option, as in
+// portraits (most foreheads are bare).
+constexpr double kDefaultFringeFraction = 0.15;
+
+// Options of the random parameter draws.
+struct SampleOptions {
+  // Share of SampleHairstyleParams draws with a fringe, in [0, 1]. RandomHairstyleParams gives a
+  // family that allows one a fringe with probability min(1, fringe_fraction / s), s = the mix's
+  // share of such families, so that the share over the mix is fringe_fraction.
+  double fringe_fraction = kDefaultFringeFraction;
+  void Check() const;  // throws InvalidArgument
+};
 
 // Polyline length range [min, max] in metres that every non-empty strand of a family lies in
 // (whatever the random parameters), used by tests and as a sanity bound.
@@ -84,7 +122,7 @@ struct HairstyleParams {
 
   // --- Shape and dynamics ---
   double part_offset = 0.025;  // m, x of a side part (sign: side), |·| ≤ 0.06; 0 for a centre part
-  double lift = 0.25;          // rad, angle of the root direction above the scalp, [0, 1.2]
+  double lift = 0.25;          // rad, angle of the root direction above the scalp, [0, 1.5]
   double volume = 0.02;        // m, extra distance from the head of the top layers, [0, 0.08]
   double gravity = 1.0;        // gravity scale (1 = normal), [0, 3]
   double stiffness = 0.06;     // m, bending length: the strand turns towards gravity over about
@@ -100,20 +138,36 @@ struct HairstyleParams {
   double clump_start = 0.5;     // fraction of the strand where clumping starts, [0, 1)
   double frizz = 0.001;  // m, amplitude of small smooth noise (grows towards the tip), [0, 0.02]
 
+  // --- Variations (fields added by hairgen v2; HairstyleParamsFromJson reads a manifest without
+  // them with these defaults) ---
+  double sweep = 0;      // sideways combing of the top towards +x (> 0) or −x (< 0), [−1, 1]
+  double asymmetry = 0;  // length factor 1 + a on the +x side, 1 − a on the −x side, [−0.5, 0.5]
+  Tuck tuck = Tuck::kNone;  // front hair on this side goes behind the ear, which shows
+  Tie tie = Tie::kNone;
+  double tie_elevation = 0.5;  // rad, the tie point's elevation at the back of the head (0: the
+                               // height of the head centre, π/2: the top), [−0.45, 1.5]
+  double tie_radius = 0.01;    // m, radius of the bundle at the tie, [0.004, 0.03]
+  double tail_radius = 0.02;   // m, radius the ponytail widens to below the tie, [0.004, 0.06]
+  double bun_radius = 0.035;   // m, radius of the bun (Tie::kBun), [0.015, 0.07]
+  double bun_flatten = 1;  // bun height along its axis / bun_radius (< 1: flat chignon), [0.3, 1]
+  double tendrils = 0;  // share of the front hairline's side strands a tie leaves loose, [0, 0.6]
+
   void Check() const;  // throws InvalidArgument naming the field and value
 };
 
-// Random parameters of one family; part and front are drawn too (the caller may override them).
-// Deterministic for the rng state. The seed field is drawn from rng as well.
-HairstyleParams RandomHairstyleParams(Family family, Rng& rng);
+// Random parameters of one family; part, front and the variations are drawn too (the caller may
+// override them). Deterministic for the rng state. The seed field is drawn from rng as well.
+HairstyleParams RandomHairstyleParams(Family family, Rng& rng, const SampleOptions& options = {});
 // Draws the family with the mix of FamilyMix(), then RandomHairstyleParams.
-HairstyleParams SampleHairstyleParams(Rng& rng);
+HairstyleParams SampleHairstyleParams(Rng& rng, const SampleOptions& options = {});
 // Draws a family with the mix of FamilyMix().
 Family SampleFamily(Rng& rng);
 
 // JSON with every field (enums as names). Round-trips exactly (doubles printed to full precision).
 nlohmann::json ToJson(const HairstyleParams& params);
-// Throws InvalidArgument naming the missing or bad field; checks the result.
+// Throws InvalidArgument naming the missing or bad field; checks the result. The variation fields
+// (sweep … tendrils) may be missing (manifests written before they existed): they take their
+// defaults (no sweep, asymmetry, tuck or tie).
 HairstyleParams HairstyleParamsFromJson(const nlohmann::json& json);
 
 }  // namespace hairgan

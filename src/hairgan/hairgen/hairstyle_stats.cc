@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "hairgan/core/errors.h"
+
 namespace hairgan {
 
 namespace {
@@ -60,6 +62,31 @@ StrandStatistics UscClassStatistics(Family family) {
       return Row(9, 21, 39, 1.45, 1.61, 1.75, 13);
     case Family::kTightCurls:
       return Row(9, 15, 18, 1.60, 1.65, 1.73, 12);
+    default:
+      break;
+  }
+  throw InvalidArgument("family " + FamilyName(family) + " has no USC-HairSalon class");
+}
+
+StrandStatistics FamilyTargetStatistics(Family family) {
+  if (IsUscFamily(family)) return UscClassStatistics(family);
+  switch (family) {
+    case Family::kBuzzCut:  // clipper length; tips on the scalp from the nape to the crown
+      return Row(0.5, 1.2, 2.2, 1.70, 1.80, 1.88, 9);
+    case Family::kSlickedBack:  // combed back; tips at the back of the head and the nape
+      return Row(7, 14, 24, 1.62, 1.72, 1.82, 10);
+    case Family::kSideSwept:  // short to chin length
+      return Row(8, 20, 36, 1.50, 1.62, 1.76, 12);
+    case Family::kPonytail:  // tips from the nape to the mid-back
+      return Row(20, 40, 70, 1.28, 1.50, 1.72, 11);
+    case Family::kBun:  // tips in the bun, high on the head
+      return Row(20, 35, 60, 1.75, 1.85, 1.95, 10);
+    case Family::kUpdo:  // tips in the chignon at the back, or tendrils
+      return Row(15, 35, 60, 1.55, 1.70, 1.80, 11);
+    case Family::kAfro:  // coils standing out around the head
+      return Row(4, 10, 25, 1.68, 1.80, 1.92, 11);
+    default:
+      break;
   }
   return {};
 }

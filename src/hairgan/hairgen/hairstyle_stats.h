@@ -18,7 +18,13 @@ struct StrandStatistics {
 StrandStatistics ComputeStrandStatistics(const HairModel& model);
 
 // The §11 row of the USC class a family maps onto (see Family). For kLongWavy, which stands for
-// both long curly and extra-long curly, the mean of the two rows.
+// both long curly and extra-long curly, the mean of the two rows. Throws InvalidArgument for a
+// family with no USC class (IsUscFamily false).
 StrandStatistics UscClassStatistics(Family family);
+
+// What the tests hold a family to: the USC row for the USC families; for the others (no USC class)
+// the figures the style implies on this bust (docs/hairgen.md gives them and why), e.g. a buzz cut
+// 0.5–2 cm long with its tips on the scalp, a bun's tips up on the head.
+StrandStatistics FamilyTargetStatistics(Family family);
 
 }  // namespace hairgan

@@ -288,7 +288,10 @@ StrandPlan PlanStrand(const HairstyleParams& p, const HeadFrame& f, const ScalpP
   // Ties gather every strand but the fringe and, at the front hairline's sides (temples, in front
   // of the ears), a share `tendrils` of loose face-framing strands.
   const bool tendril_zone = std::abs(az) > 0.45 && std::abs(az) < 1.7 && el < hairline + 0.35;
-  const double tendril_draw = rng.Uniform();
+  // In bands 0.25 rad (about 2.5 cm) apart, each `tendrils` of its width: the loose strands form
+  // locks (drawn one by one they hung as scattered single hairs).
+  const double band = (std::abs(az) - 0.45) / 0.25;
+  const double tendril_draw = band - std::floor(band);
   const double tendril_length = rng.Uniform(0.12, 0.28);  // m
   if (p.tie != Tie::kNone && !plan.fringe) {
     if (tendril_zone && tendril_draw < p.tendrils) {
@@ -474,6 +477,12 @@ std::vector<Vec3> GrowCentreLine(const HairstyleParams& p, const HeadFrame& f, c
         next -= (shell_sd - shell) * normal;
     }
     Vec3 l = f.Local(next);
+    if (plan.hug && s > 0.01) {
+      // Short hair ends where it reaches an ear (above it, in front of or behind it): wrapped
+      // around the ear, it made a round puff there.
+      const int e = l.x() < 0 ? 0 : 1;
+      if (f.EarDistance(e, next) < 0 && l.y() < f.Local(f.ear_centre[e]).y() + 0.035) break;
+    }
     if (plan.fringe) {
       if (l.y() < f.brow_y + plan.fringe_gap && l.z() > f.face_front_z - 0.03 && s > 0.01) break;
     }

@@ -3,6 +3,7 @@ add_library(hairgan_train
   distributed.cc
   loader.cc
   losses.cc
+  run_training.cc
   trainer.cc
 )
 target_include_directories(hairgan_train PUBLIC ${HAIRGAN_SRC})

@@ -14,6 +14,9 @@
 // G and D parameters, both Adam states, the step, the options; the newest `keep_checkpoints` are
 // kept. RUN/model.pt is the generator as a model file (net/model_file.h) after every checkpoint.
 // Logs: RUN/train_log.csv (step, losses, seconds) and RUN/val_log.csv (validation metrics).
+//
+// Files: Trainer (the state and its step, checkpoints) is in trainer.cc; Validate and RunTraining
+// (the run loop: loader, logs, validation, checkpoints, resume, stop signal) in run_training.cc.
 #pragma once
 
 #include <torch/torch.h>

@@ -5,8 +5,11 @@
 # (hairstyle_set.cc: hairgen + render previews) need no OpenCV, so the training-only build
 # (HAIRGAN_WITH_VISION=OFF) keeps them; making pairs needs the orientation code (orient uses
 # OpenCV), so pairs.cc and dataset_builder.cc are built only when the orient layer is.
+# orient_recipe.cc uses only the fields of orient's OrientOptions struct (a header without OpenCV),
+# so it builds without the orient library.
 set(HAIRGAN_DATASET_SOURCES
   hairstyle_set.cc
+  orient_recipe.cc
   samples.cc
   volume_preview.cc
   voxel_mask.cc
@@ -23,7 +26,7 @@ target_include_directories(hairgan_dataset PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS} nlohmann_json::nlohmann_json)
 
 set(HAIRGAN_DATASET_TESTS test_hair.cc voxel_mask_test.cc voxelize_test.cc voxelize_bust_test.cc
-  pose_test.cc samples_test.cc hairstyle_set_test.cc)
+  pose_test.cc samples_test.cc hairstyle_set_test.cc orient_recipe_test.cc)
 if(TARGET hairgan_orient)
   list(APPEND HAIRGAN_DATASET_TESTS pairs_test.cc)
 endif()

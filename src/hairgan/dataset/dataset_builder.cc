@@ -64,10 +64,8 @@ DatasetSummary BuildDataset(const DatasetOptions& options) {
   manifest.shard_count = options.shard_count;
   manifest.val_fraction = options.val_fraction;
   manifest.test_fraction = options.test_fraction;
-  manifest.orient.quadrature = options.pair.orient.quadrature;
-  manifest.orient.mask_fill_sigma = options.pair.orient.mask_fill_sigma;
-  manifest.orient.min_iterations = options.pair.min_orient_iterations;
-  manifest.orient.max_iterations = options.pair.max_orient_iterations;
+  manifest.orient = OrientRecipeOf(options.pair.orient, options.pair.min_orient_iterations,
+                                   options.pair.max_orient_iterations);
 
   const int64_t total = static_cast<int64_t>(files.size()) * mirrors * options.poses;
   int64_t mine = 0;

@@ -101,34 +101,6 @@ std::string ManifestFileName(int shard_index, int shard_count) {
   return name;
 }
 
-bool OrientRecipe::operator==(const OrientRecipe& o) const {
-  return quadrature == o.quadrature && mask_fill_sigma == o.mask_fill_sigma &&
-         min_iterations == o.min_iterations && max_iterations == o.max_iterations;
-}
-
-json ToJson(const OrientRecipe& r) {
-  return {{"quadrature", r.quadrature},
-          {"mask_fill_sigma", r.mask_fill_sigma},
-          {"min_iterations", r.min_iterations},
-          {"max_iterations", r.max_iterations}};
-}
-
-OrientRecipe OrientRecipeFromJson(const json& j, const std::string& where) {
-  if (!j.is_object()) throw FormatError(where, -1, "field 'orient' must be an object");
-  OrientRecipe r;
-  if (j.contains("quadrature")) r.quadrature = Field<bool>(j, "quadrature", where);
-  if (j.contains("mask_fill_sigma")) r.mask_fill_sigma = Field<double>(j, "mask_fill_sigma", where);
-  if (j.contains("min_iterations")) r.min_iterations = Field<int>(j, "min_iterations", where);
-  if (j.contains("max_iterations")) r.max_iterations = Field<int>(j, "max_iterations", where);
-  if (r.min_iterations < 1 || r.max_iterations > 10 || r.min_iterations > r.max_iterations) {
-    throw FormatError(where, -1, "orient: iterations must satisfy 1 <= min <= max <= 10");
-  }
-  if (!(r.mask_fill_sigma >= 0 && r.mask_fill_sigma <= 100)) {
-    throw FormatError(where, -1, "orient: mask_fill_sigma must lie in [0, 100]");
-  }
-  return r;
-}
-
 void WriteManifest(const std::string& dir, const DatasetManifest& m) {
   WriteManifestFile((fs::path(dir) / kManifestName).string(), m);
 }

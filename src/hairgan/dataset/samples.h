@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "hairgan/core/types.h"
+#include "hairgan/dataset/orient_recipe.h"
 
 namespace hairgan {
 
@@ -44,30 +45,13 @@ struct SampleRecord {
   uint64_t seed = 0;  // seed of everything random in this sample (render look, iterations)
 };
 
-// How X's orientation channels were computed, beyond the preset (orient/orientation.h options):
-// the dataset builder records it in the manifest ("orient"), training copies it into the model
-// file's meta ("orient"), and reconstruct computes a photo's maps the same way
-// (pipeline/reconstruct.h PhotoOptionsForModel). Absent from a manifest or a model file = these
-// defaults, the authors' method (datasets built before the manifest recorded a recipe used it).
-struct OrientRecipe {
-  bool quadrature = false;       // OrientOptions::quadrature
-  double mask_fill_sigma = 0.0;  // OrientOptions::mask_fill_sigma, pixels
-  int min_iterations = 3;        // orientation iterations, drawn per sample in [min, max]
-  int max_iterations = 5;
-  bool operator==(const OrientRecipe& other) const;
-};
-nlohmann::json ToJson(const OrientRecipe& recipe);
-// Missing keys keep their defaults; throws FormatError naming `where` for a wrong type or a value
-// out of range (iterations 1 .. 10, min ≤ max; fill sigma in [0, 100]).
-OrientRecipe OrientRecipeFromJson(const nlohmann::json& j, const std::string& where);
-
 struct DatasetManifest {
   std::string preset;  // preset name (core/model_space.h)
   uint64_t seed = 0;
   int poses_per_hairstyle = 0;
   int shard_index = 0, shard_count = 1;
   double val_fraction = 0.1, test_fraction = 0.1;
-  OrientRecipe orient;
+  OrientRecipe orient;  // dataset/orient_recipe.h
   std::vector<SampleRecord> samples;
 
   // Samples of one split ("train", "val", "test"; "all" gives every sample), manifest order.

@@ -230,10 +230,7 @@ PhotoOptions PhotoOptionsForModel(const PhotoOptions& options,
   const OrientRecipe recipe = generator.meta.contains("orient")
                                   ? OrientRecipeFromJson(generator.meta["orient"], model_path)
                                   : OrientRecipe();
-  out.orient.quadrature = recipe.quadrature;
-  out.orient.mask_fill_sigma = recipe.mask_fill_sigma;
-  out.orient.iterations =
-      std::clamp(out.orient.iterations, recipe.min_iterations, recipe.max_iterations);
+  out.orient = ApplyOrientRecipe(recipe, out.orient);
   return out;
 }
 

@@ -74,7 +74,7 @@ std::vector<std::string> DefaultModelCandidates();
 net::LoadedGenerator LoadModelForReconstruction(const std::string& path);
 
 // The photo options for a generator: `options` with the generator's preset and the orientation
-// recipe of its training data (meta "orient", dataset/samples.h OrientRecipe; absent = the
+// recipe of its training data (meta "orient", dataset/orient_recipe.h OrientRecipe; absent = the
 // authors' method): quadrature and mask fill as recorded, iterations clamped into the recipe's
 // [min, max]. Throws FormatError naming `model_path` for a malformed recipe.
 PhotoOptions PhotoOptionsForModel(const PhotoOptions& options,

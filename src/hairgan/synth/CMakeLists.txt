@@ -2,6 +2,7 @@
 add_library(hairgan_synth
   crown_cover.cc
   rough_shape.cc
+  mesh_file.cc
   orientation_field.cc
   growth.cc
   synthesize.cc

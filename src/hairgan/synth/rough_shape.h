@@ -87,6 +87,7 @@ TriangleMesh MeshRoughShape(const RoughShape& shape, int refinement = 2);
 double MeshArea(const TriangleMesh& mesh);
 // Writes a mesh as Wavefront .obj or binary little-endian .ply (chosen by the extension). Atomic.
 // Throws InvalidArgument for another extension, IoError when the file cannot be written.
+// (mesh_file.cc; the mesher is rough_shape.cc.)
 void WriteMesh(const std::string& path, const TriangleMesh& mesh);
 
 }  // namespace hairgan

@@ -269,13 +269,30 @@ PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation
   return r;
 }
 
+namespace {
+
+// How views.png and the metrics' front and back renders are drawn: `size` pixels, the turned bust
+// drawn, the strands in the photo's hair colour (MedianMaskedColor; RenderOptions' brown when the
+// mask is empty).
+RenderOptions PreviewRenderOptions(const Reconstruction& r, int size) {
+  RenderOptions ro;
+  ro.size = size;
+  if (const auto color = MedianMaskedColor(r.photo.aligned, r.photo.mask)) ro.hair_color = *color;
+  return ro;
+}
+
+}  // namespace
+
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
   ReconstructionMetrics m;
   const int s = r.photo.x.width;
-  RenderOptions ro;
-  ro.size = s;
-  ro.draw_bust = false;  // the turned bust hides the hair behind it, as in the photo (and in X)
-  const RenderResult render = RenderStrands(ro, r.hair, &r.photo.posed_bust);
+  const Bust& turned = r.photo.posed_bust;
+  // Front and back at S on the turned bust, which hides the hair behind it as the head does in the
+  // photo and in X (drawing the bust changes no hair pixel: mask and directions are those of the
+  // hair alone).
+  const std::vector<RenderResult> seen =
+      RenderViews(PreviewRenderOptions(r, s), r.hair, &turned, {View::kFront, View::kBack});
+  const RenderResult& render = seen[0];
   std::vector<uint8_t> rendered(static_cast<size_t>(s) * s);
   std::vector<float> rdx(rendered.size()), rdy(rendered.size());
   for (size_t i = 0; i < rendered.size(); ++i) {
@@ -285,7 +302,6 @@ ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
   }
   const DirectionField& photo_dirs = r.photo.directions;  // what X's channels 0–1 encode
   m.image = CompareImages(r.photo.mask, photo_dirs.dx, photo_dirs.dy, rendered, rdx, rdy);
-  const Bust& turned = r.photo.posed_bust;
   int64_t points = 0, inside = 0;
   for (const Strand& strand : r.hair.strands) {
     for (const Eigen::Vector3f& p : strand) {
@@ -294,11 +310,7 @@ ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
     }
   }
   m.points_inside_bust = points ? double(inside) / points : 0.0;
-  // Bare scalp inside the hair, seen from the front and the back with the bust drawn.
-  RenderOptions views;
-  views.size = s;
-  const std::vector<RenderResult> seen =
-      RenderViews(views, r.hair, &turned, {View::kFront, View::kBack});
+  // Bare scalp inside the hair, seen from the front and the back.
   const ImageCamera camera(s);
   double brow_top = s;
   const std::vector<Eigen::Vector3d> landmarks = turned.Landmarks();
@@ -308,6 +320,8 @@ ReconstructionMetrics MeasureReconstruction(const Reconstruction& r) {
       FindScalpHoles(seen[0].mask, seen[0].bust_mask, static_cast<int>(std::floor(brow_top)));
   m.scalp_holes_back = FindScalpHoles(seen[1].mask, seen[1].bust_mask);
   m.standing = CountStandingStrands(r.hair, turned.HeadCenter().y());
+  m.front_view = seen[0].color;
+  m.back_view = seen[1].color;
   return m;
 }
 
@@ -358,14 +372,19 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     const std::optional<Eigen::Vector3f> hair_color =
         MedianMaskedColor(r.photo.aligned, r.photo.mask);
     {
-      RenderOptions ro;
-      ro.size = options.preview_size;
-      if (hair_color) ro.hair_color = *hair_color;
+      const RenderOptions ro = PreviewRenderOptions(r, options.preview_size);
       const Bust& turned = r.photo.posed_bust;
       std::vector<Image> pictures;
-      for (const RenderResult& v :
-           RenderViews(ro, r.hair, &turned, {View::kFront, View::kLeft, View::kBack, View::kRight}))
-        pictures.push_back(v.color);
+      if (options.preview_size == s && metrics.front_view.width == s &&
+          metrics.back_view.width == s) {  // MeasureReconstruction drew front and back like this
+        const std::vector<RenderResult> sides =
+            RenderViews(ro, r.hair, &turned, {View::kLeft, View::kRight});
+        pictures = {metrics.front_view, sides[0].color, metrics.back_view, sides[1].color};
+      } else {
+        for (const RenderResult& v : RenderViews(
+                 ro, r.hair, &turned, {View::kFront, View::kLeft, View::kBack, View::kRight}))
+          pictures.push_back(v.color);
+      }
       WritePng(path("views.png"), TileImages(pictures));
     }
     // The interactive page: the turned bust, the aligned photo as its backdrop, the hair in the

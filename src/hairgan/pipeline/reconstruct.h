@@ -101,18 +101,21 @@ Reconstruction ReconstructFromVolume(const ReconstructOptions& options, PhotoRes
 void SynthesizeReconstruction(const ReconstructOptions& options, const std::string& volume_name,
                               Reconstruction* r);
 
-// The reconstruction rendered with the camera of DESIGN.md §2 (front view; the turned bust is not
-// drawn but hides the hair behind it, as the head does in the photo), compared with
-// the photo's mask and directions (eval/image_metrics.h); plus the share of strand points inside
-// the turned bust (must be 0); plus the defects of eval/hair_defects.h: the largest bare-scalp
-// hole inside the hair in the front view above the brows and in the back view (rendered at S with
-// the turned bust drawn) and the strands standing up from the upper head (roots above the head
-// centre, rise > 2 cm).
+// The reconstruction rendered at S with the camera of DESIGN.md §2 (front view; the turned bust
+// hides the hair behind it, as the head does in the photo), compared with the photo's mask and
+// directions (eval/image_metrics.h); plus the share of strand points inside the turned bust (must
+// be 0); plus the defects of eval/hair_defects.h: the largest bare-scalp hole inside the hair in
+// the front view above the brows and in the back view and the strands standing up from the upper
+// head (roots above the head centre, rise > 2 cm).
 struct ReconstructionMetrics {
   ImageMetrics image;
   double points_inside_bust = 0;  // share of strand points deeper than 0.1 mm inside
   ScalpHoles scalp_holes_front, scalp_holes_back;  // pixels at S
   StandingStrands standing;
+  // The front and back renders measured (S × S RGB, the turned bust drawn, the strands in the
+  // photo's hair colour, as views.png draws them): WriteReconstruction puts them into views.png
+  // instead of rendering them again when its preview size is S.
+  Image front_view, back_view;
 };
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction);
 
@@ -158,7 +161,8 @@ std::string BlenderCommand(const OutputOptions& options, const std::string& outp
 //   overlay.png   [aligned photo | PhotoOverlay: mask tinted, directions, detected (green) and bust
 //                 (red) landmarks]
 //   views.png     front, left, back and right renders of the result on the turned bust, the
-//                 strands in the photo's hair colour (as viewer.html)
+//                 strands in the photo's hair colour (as viewer.html); front and back are
+//                 metrics.front_view / back_view when they are preview_size pixels wide
 //   viewer.html   interactive 3D page (viewer/viewer.h): strands, turned bust, aligned.png as the
 //                 backdrop, hair in the photo's hair colour (MedianMaskedColor of the aligned
 //                 photo inside the mask, also in report.json as hair_color_srgb; none: the

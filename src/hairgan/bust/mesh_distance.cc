@@ -72,7 +72,10 @@ MeshDistance::MeshDistance(const TriangleMesh& mesh) {
       const double angle = len > 0 ? std::acos(std::clamp(e1.dot(e2) / len, -1.0, 1.0)) : 0.0;
       vn[t[s]] += angle * n;
       const int a = t[s], b = t[(s + 1) % 3];
-      en[{std::min(a, b), std::max(a, b)}] += n;
+      // try_emplace with an explicit zero: operator[] would value-initialise the Vector3d, which
+      // leaves Eigen's coefficients uninitialised (garbage edge normals, wrong signs, once the heap
+      // holds old data).
+      en.try_emplace({std::min(a, b), std::max(a, b)}, Vector3d::Zero()).first->second += n;
     }
   }
   for (int f = 0; f < nf; ++f) {

@@ -48,9 +48,8 @@ void AddPredictCommand(CLI::App& app) {
     net::LoadedGenerator g = net::LoadGenerator(*model);
     const Maps x = ReadNetworkInput(*input, g.preset.image_size);
     torch::NoGradGuard no_grad;
-    const torch::Tensor in =
-        torch::from_blob(const_cast<float*>(x.data.data()), {1, 4, x.height, x.width}).clone();
-    const torch::Tensor out = net::FastGeneratorForward(g.generator, in, *forward);
+    const torch::Tensor out =
+        net::FastGeneratorForward(g.generator, net::TensorFromMaps(x), *forward);
     const Volume y = net::VolumeFromTensor(out);
     WriteVolumeNpy(*output, y, *int8);
     int64_t occupied = 0;

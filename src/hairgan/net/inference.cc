@@ -126,6 +126,12 @@ torch::Tensor FastGeneratorForward(Generator& g, const torch::Tensor& maps,
   return FastGeneratorRefine(g, FastGeneratorHeads(g, maps, options), options);
 }
 
+torch::Tensor TensorFromMaps(const Maps& maps) {
+  torch::Tensor out = torch::empty({1, maps.channels, maps.height, maps.width}, torch::kFloat);
+  std::memcpy(out.data_ptr<float>(), maps.data.data(), maps.data.size() * sizeof(float));
+  return out;
+}
+
 Volume VolumeFromTensor(const torch::Tensor& volumes, int64_t index) {
   const torch::Tensor v = volumes[index].to(torch::kCPU, torch::kFloat).contiguous();
   Volume out(static_cast<int>(v.size(0)), static_cast<int>(v.size(1)), static_cast<int>(v.size(2)),

@@ -42,6 +42,10 @@ torch::Tensor FastGeneratorHeads(Generator& generator, const torch::Tensor& maps
 torch::Tensor FastGeneratorRefine(Generator& generator, const torch::Tensor& volume,
                                   const FastForwardOptions& options = {});
 
+// Maps X (core Maps [C, S, S], e.g. [4, S, S]) as a one-sample batch [1, C, S, S] float32 on the
+// CPU: a copy, so the tensor owns its memory and `maps` may go away.
+torch::Tensor TensorFromMaps(const Maps& maps);
+
 // One sample of a volume batch as a core Volume: `volumes` [B, 3, D, H, W] (any device, float32),
 // sample `index` copied to the CPU.
 Volume VolumeFromTensor(const torch::Tensor& volumes, int64_t index = 0);

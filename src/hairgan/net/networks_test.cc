@@ -3,6 +3,8 @@
 #include <ATen/autocast_mode.h>
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "hairgan/core/errors.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/net/inference.h"
@@ -73,6 +75,17 @@ TEST(VolumeFromTensor, CopiesOneSampleInCOrder) {
   const Volume p =
       VolumeFromTensor(t.permute({0, 1, 2, 4, 3}).contiguous().permute({0, 1, 2, 4, 3}), 1);
   EXPECT_EQ(p.data, v.data);
+}
+
+TEST(TensorFromMaps, OneSampleBatchThatOwnsItsCopy) {
+  auto maps = std::make_unique<Maps>(4, 3, 2);
+  for (size_t i = 0; i < maps->data.size(); ++i) maps->data[i] = 0.5f * i;
+  const torch::Tensor t = TensorFromMaps(*maps);
+  maps.reset();  // the tensor keeps its own copy
+  ASSERT_EQ(ShapeOf(t), (Shape{1, 4, 3, 2}));
+  EXPECT_EQ(t.scalar_type(), torch::kFloat);
+  EXPECT_EQ(t[0][2][1][0].item<float>(), 0.5f * ((2 * 3 + 1) * 2 + 0));  // data[(c·H + v)·W + u]
+  EXPECT_EQ(t[0][3][2][1].item<float>(), 0.5f * 23);
 }
 
 TEST_F(NetTest, ExpandDepthPutsChannelKIntoSliceK) {

@@ -15,14 +15,11 @@ target_link_libraries(hairgan_photo
   PUBLIC hairgan_core hairgan_io hairgan_bust hairgan_orient hairgan_eval
   PRIVATE ${OpenCV_LIBS} dlib::dlib)
 # The learned person matte (person_matte.h) runs on the net layer's TF.js runner, so it is built
-# when libtorch is (HAIRGAN_WITH_TORCH); its model search order names the source and install trees.
-include(GNUInstallDirs)
+# when libtorch is (HAIRGAN_WITH_TORCH).
 if(TARGET hairgan_net)
   target_sources(hairgan_photo PRIVATE person_matte.cc)
   target_link_libraries(hairgan_photo PUBLIC hairgan_net)
   target_compile_definitions(hairgan_photo PRIVATE HAIRGAN_HAS_PERSON_MATTE=1)
-  set_source_files_properties(person_matte.cc PROPERTIES COMPILE_DEFINITIONS
-    "HAIRGAN_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\";HAIRGAN_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}\"")
 endif()
 
 hairgan_add_test(hairgan_photo_test

@@ -10,14 +10,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "hairgan/core/errors.h"
+#include "hairgan/core/shipped_files.h"
 #include "hairgan/net/tfjs_image_model.h"
-
-#ifndef HAIRGAN_SOURCE_DIR
-#define HAIRGAN_SOURCE_DIR ""
-#endif
-#ifndef HAIRGAN_INSTALL_DATADIR
-#define HAIRGAN_INSTALL_DATADIR ""
-#endif
 
 namespace hairgan {
 
@@ -27,12 +21,6 @@ namespace {
 
 constexpr const char* kModelName = "selfie.json";
 constexpr const char* kSetupHint = "install it with `bash scripts/setup.sh`";
-
-std::string ExecutableFolder() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? std::string() : exe.parent_path().string();
-}
 
 struct LoadedMatteModel {
   net::TfjsImageModel model;
@@ -78,15 +66,7 @@ void PersonMatteOptions::Check() const {
 }
 
 std::vector<std::string> PersonMatteModelCandidates() {
-  std::vector<std::string> out;
-  if (const char* env = std::getenv("HAIRGAN_PERSON_MATTE_MODEL"); env && *env) out.push_back(env);
-  const std::string exe = ExecutableFolder();
-  if (!exe.empty()) out.push_back((fs::path(exe).parent_path() / "models" / kModelName).string());
-  if (*HAIRGAN_SOURCE_DIR)
-    out.push_back((fs::path(HAIRGAN_SOURCE_DIR) / "models" / kModelName).string());
-  if (*HAIRGAN_INSTALL_DATADIR)
-    out.push_back((fs::path(HAIRGAN_INSTALL_DATADIR) / "hairgan" / "models" / kModelName).string());
-  return out;
+  return ShippedFileCandidates(std::string("models/") + kModelName, "HAIRGAN_PERSON_MATTE_MODEL");
 }
 
 std::string PersonMatteModelPath(const PersonMatteOptions& options) {

@@ -6,10 +6,6 @@ add_library(hairgan_pipeline
 target_include_directories(hairgan_pipeline PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_pipeline PUBLIC hairgan_photo hairgan_net hairgan_synth hairgan_eval hairgan_dataset
                                               hairgan_render hairgan_viewer hairgan_io)
-include(GNUInstallDirs)
-target_compile_definitions(hairgan_pipeline PRIVATE
-  HAIRGAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  HAIRGAN_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}")
 
 hairgan_add_test(hairgan_pipeline_test
   SOURCES defects_test.cc evaluate_reconstruction_test.cc reconstruct_test.cc

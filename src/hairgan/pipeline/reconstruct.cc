@@ -14,6 +14,7 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
+#include "hairgan/core/shipped_files.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
@@ -28,13 +29,6 @@
 #include "hairgan/io/volume_vdb.h"
 #endif
 
-#ifndef HAIRGAN_SOURCE_DIR
-#define HAIRGAN_SOURCE_DIR ""
-#endif
-#ifndef HAIRGAN_INSTALL_DATADIR
-#define HAIRGAN_INSTALL_DATADIR ""
-#endif
-
 namespace hairgan {
 
 namespace fs = std::filesystem;
@@ -45,12 +39,6 @@ constexpr const char* kDefaultModelName = "hairgan-cpu.pt";
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::string ExecutableFolder() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? std::string() : exe.parent_path().string();
 }
 
 // One channel of X as a grey picture.
@@ -98,36 +86,18 @@ void OutputOptions::Check() const {
 }
 
 std::vector<std::string> DefaultModelCandidates() {
-  std::vector<std::string> out;
-  if (const char* env = std::getenv("HAIRGAN_MODEL"); env && *env) out.push_back(env);
-  const std::string exe = ExecutableFolder();
-  if (!exe.empty())
-    out.push_back((fs::path(exe).parent_path() / "models" / kDefaultModelName).string());
-  if (*HAIRGAN_SOURCE_DIR)
-    out.push_back((fs::path(HAIRGAN_SOURCE_DIR) / "models" / kDefaultModelName).string());
-  if (*HAIRGAN_INSTALL_DATADIR)
-    out.push_back(
-        (fs::path(HAIRGAN_INSTALL_DATADIR) / "hairgan" / "models" / kDefaultModelName).string());
-  return out;
+  return ShippedFileCandidates(std::string("models/") + kDefaultModelName, "HAIRGAN_MODEL");
 }
 
 std::string DefaultModelPath() {
   const std::vector<std::string> candidates = DefaultModelCandidates();
-  for (const std::string& c : candidates)
-    if (fs::is_regular_file(c)) return c;
+  const std::string found = FindShippedFile(candidates);
+  if (!found.empty()) return found;
   return candidates.empty() ? std::string("models/") + kDefaultModelName : candidates.front();
 }
 
 std::string BlenderImportScriptPath() {
-  std::vector<fs::path> candidates;
-  const std::string exe = ExecutableFolder();
-  if (!exe.empty()) candidates.push_back(fs::path(exe).parent_path() / "scripts");
-  if (*HAIRGAN_SOURCE_DIR) candidates.push_back(fs::path(HAIRGAN_SOURCE_DIR) / "scripts");
-  for (const fs::path& folder : candidates) {
-    const fs::path script = folder / "blender_import_hair.py";
-    if (fs::is_regular_file(script)) return script.lexically_normal().string();
-  }
-  return "";
+  return FindShippedFile(ShippedFileCandidates("scripts/blender_import_hair.py"));
 }
 
 std::string BlenderCommand(const OutputOptions& options, const std::string& output_dir,
@@ -189,9 +159,7 @@ Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResul
   at::set_num_threads(ThreadCount());
   {
     torch::NoGradGuard no_grad;
-    const torch::Tensor in = torch::from_blob(const_cast<float*>(r.photo.x.data.data()),
-                                              {1, 4, r.photo.x.height, r.photo.x.width})
-                                 .clone();
+    const torch::Tensor in = net::TensorFromMaps(r.photo.x);
     net::Generator g = generator.generator;  // shares the module
     r.volume = net::VolumeFromTensor(net::FastGeneratorForward(g, in, options.forward));
   }

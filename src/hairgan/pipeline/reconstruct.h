@@ -62,10 +62,10 @@ struct Reconstruction {
   std::vector<StageTime> timings;
 };
 
-// Where the shipped default model is looked for, first existing wins: $HAIRGAN_MODEL; the folder
-// `models/` next to the executable's folder (build/hairgan → models/); the source tree's models/
-// (compiled in); the install prefix's share/hairgan/models/. Returns the first candidate when none
-// exists (so the error names it).
+// Where the shipped default model models/hairgan-cpu.pt is looked for, first existing wins: the
+// search order of core/shipped_files.h ($HAIRGAN_MODEL; models/ above the executable's folder,
+// build/hairgan → models/; the source tree's; the install prefix's share/hairgan/). Returns the first
+// candidate when none exists (so the error names it).
 std::string DefaultModelPath();
 std::vector<std::string> DefaultModelCandidates();
 
@@ -136,9 +136,9 @@ struct OutputOptions {
   void Check() const;
 };
 
-// Where scripts/blender_import_hair.py is looked for, first existing wins: the folder `scripts/`
-// next to the executable's folder (build/hairgan → scripts/), the source tree's scripts/ (compiled
-// in). "" when neither exists.
+// Where scripts/blender_import_hair.py is looked for, first existing wins: the search order of
+// core/shipped_files.h without an environment variable (scripts/ above the executable's folder,
+// build/hairgan → scripts/; the source tree's; the install prefix's). "" when none exists.
 std::string BlenderImportScriptPath();
 
 // The command line that opens a reconstruction written by WriteReconstruction into `output_dir`

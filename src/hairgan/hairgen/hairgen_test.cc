@@ -168,6 +168,7 @@ TEST_P(GeneratedHairstyle, RootsOnScalpNothingInsideLengthsInRangeFaceClear) {
   for (int i = 17; i <= 26; ++i) brow_y = std::max(brow_y, marks[i].y());
   const double mouth_y = marks[51].y(), nose_z = marks[30].z();
   int off_scalp = 0, inside = 0, bad_length = 0, on_face = 0;
+  double bad_value = 0;
   double min_sd = 1;
   for (const Strand& s : model.strands) {
     ASSERT_EQ(static_cast<int>(s.size()), p.points_per_strand);
@@ -184,11 +185,11 @@ TEST_P(GeneratedHairstyle, RootsOnScalpNothingInsideLengthsInRangeFaceClear) {
                      : 0;
     }
     const double len = StrandLength(s);
-    bad_length += (len < range.min || len > range.max) ? 1 : 0;
+    if (len < range.min || len > range.max) ++bad_length, bad_value = len;
   }
   EXPECT_EQ(off_scalp, 0);
   EXPECT_EQ(inside, 0) << "min signed distance " << min_sd;
-  EXPECT_EQ(bad_length, 0) << FamilyName(p.family);
+  EXPECT_EQ(bad_length, 0) << FamilyName(p.family) << ", e.g. " << bad_value << " m";
   EXPECT_EQ(on_face, 0) << FamilyName(p.family) << " " << FrontName(p.front);
 }
 

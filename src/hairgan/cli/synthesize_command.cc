@@ -1,20 +1,13 @@
-// `hairgan synthesize`: orientation volume → strand hair model (synth/synthesize.h).
+// `hairgan synthesize`: orientation volume → strand hair model (synth/synthesize_files.h).
 #include <cstdio>
-#include <filesystem>
+#include <memory>
+#include <string>
 
-#include "hairgan/bust/bust.h"
 #include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/strand_options.h"
-#include "hairgan/core/errors.h"
-#include "hairgan/core/file_util.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/core/progress.h"
-#include "hairgan/io/maps_io.h"
-#include "hairgan/io/png.h"
-#include "hairgan/io/strand_io.h"
-#include "hairgan/render/views.h"
-#include "hairgan/synth/synthesize.h"
+#include "hairgan/synth/synthesize_files.h"
 
 namespace hairgan::cli {
 namespace {
@@ -22,77 +15,43 @@ namespace {
 struct SynthesizeArgs {
   std::string volume, maps, output, bust_obj;
   std::string formats = "data,hair";
-  bool rough_shape = false;
-  int mesh_refinement = 1;
-  int preview_size = 512;
   bool quiet = false;
-  SynthesisOptions options;
+  SynthesisFilesOptions options;
 };
 
-void RunSynthesize(const SynthesizeArgs& args) {
-  namespace fs = std::filesystem;
+void RunSynthesize(SynthesizeArgs& args) {
+  args.options.strand_formats = ParseStrandFormats(args.formats);
   args.options.Check();
-  const std::vector<std::string> formats = ParseStrandFormats(args.formats);
-  const Volume volume = ReadVolumeNpy(args.volume);
-  CheckOrientationVolume(volume, args.volume);
-  Maps maps;
-  if (!args.maps.empty()) maps = ReadOrientationPngs(args.maps);
   const Bust bust = LoadBust(args.bust_obj);
-  MakeDirectories(args.output);
-
-  Progress progress("synthesize", 2 + (args.rough_shape ? 1 : 0) + (args.preview_size > 0 ? 1 : 0),
-                    args.quiet);
+  Progress progress(
+      "synthesize",
+      2 + (args.options.rough_shape ? 1 : 0) + (args.options.preview_size > 0 ? 1 : 0), args.quiet);
   const SynthesisResult result =
-      SynthesizeHair(args.options, volume, bust, args.maps.empty() ? nullptr : &maps, args.volume);
-  progress.Advance();
-  CheckArgument(
-      !result.hair.strands.empty(),
-      args.volume + ": the rough shape covers no part of the scalp: no strand could grow");
-  for (const std::string& ext : formats)
-    WriteHairModel((fs::path(args.output) / ("hair" + ext)).string(), result.hair);
-  progress.Advance();
-  if (args.rough_shape) {
-    WriteMesh((fs::path(args.output) / "rough_shape.obj").string(),
-              MeshRoughShape(result.shape, args.mesh_refinement));
-    progress.Advance();
-  }
-  if (args.preview_size > 0) {
-    RenderOptions render;
-    render.size = args.preview_size;
-    const std::vector<View> views = {View::kFront, View::kLeft, View::kBack};
-    const char* names[] = {"front", "side", "back"};
-    const std::vector<RenderResult> pictures = RenderViews(render, result.hair, &bust, views);
-    for (size_t i = 0; i < pictures.size(); ++i)
-      WritePng((fs::path(args.output) / (std::string("preview_") + names[i] + ".png")).string(),
-               pictures[i].color);
-    progress.Advance();
-  }
+      SynthesizeFiles(args.options, args.volume, args.maps, bust, args.output, &progress);
   progress.Finish();
+  if (args.quiet) return;
   const GrowthStats& s = result.stats;
-  if (!args.quiet) {
-    std::printf(
-        "%s: %zu strands (%lld from %lld covered scalp roots, %lld fill strands joined, %lld "
-        "free), "
-        "%lld points\n",
-        args.output.c_str(), result.hair.strands.size(), (long long)s.scalp_strands,
-        (long long)s.roots_covered, (long long)s.fill_connected, (long long)s.fill_free,
-        (long long)result.hair.PointCount());
-    std::printf(
-        "rough shape: %lld voxels (%lld island voxels removed, %lld hole voxels filled); "
-        "uncovered %lld before fill, %lld after\n",
-        (long long)result.shape.OccupiedCount(), (long long)result.shape.removed_island_voxels(),
-        (long long)result.shape.filled_hole_voxels(), (long long)s.uncovered_before_fill,
-        (long long)s.uncovered_after_fill);
-    std::printf("time: shape %.2f s, field %.2f s, growth %.2f s\n", result.seconds_shape,
-                result.seconds_field, result.seconds_growth);
-  }
+  std::printf(
+      "%s: %zu strands (%lld from %lld covered scalp roots, %lld fill strands joined, %lld "
+      "free), %lld points\n",
+      args.output.c_str(), result.hair.strands.size(), (long long)s.scalp_strands,
+      (long long)s.roots_covered, (long long)s.fill_connected, (long long)s.fill_free,
+      (long long)result.hair.PointCount());
+  std::printf(
+      "rough shape: %lld voxels (%lld island voxels removed, %lld hole voxels filled); "
+      "uncovered %lld before fill, %lld after\n",
+      (long long)result.shape.OccupiedCount(), (long long)result.shape.removed_island_voxels(),
+      (long long)result.shape.filled_hole_voxels(), (long long)s.uncovered_before_fill,
+      (long long)s.uncovered_after_fill);
+  std::printf("time: shape %.2f s, field %.2f s, growth %.2f s\n", result.seconds_shape,
+              result.seconds_field, result.seconds_growth);
 }
 
 }  // namespace
 
 void AddSynthesizeCommand(CLI::App& app) {
   auto args = std::make_shared<SynthesizeArgs>();
-  SynthesisOptions& o = args->options;
+  SynthesisOptions& o = args->options.synthesis;
   CLI::App* cmd = app.add_subcommand("synthesize",
                                      "Turn an orientation volume [3, D, H, W] (.npy) into strands: "
                                      "rough shape, smoothed field, growth from the scalp");
@@ -105,12 +64,12 @@ void AddSynthesizeCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output folder (created)")->required();
   AddBustOption(cmd, &args->bust_obj);
   AddStrandFormatsOption(cmd, &args->formats);
-  cmd->add_flag("--rough-shape", args->rough_shape,
+  cmd->add_flag("--rough-shape", args->options.rough_shape,
                 "Also write the rough shape as rough_shape.obj");
-  cmd->add_option("--mesh-refinement", args->mesh_refinement,
+  cmd->add_option("--mesh-refinement", args->options.mesh_refinement,
                   "Rough-shape mesh lattice subdivision, 1-4")
       ->capture_default_str();
-  cmd->add_option("--preview-size", args->preview_size,
+  cmd->add_option("--preview-size", args->options.preview_size,
                   "Size in pixels of preview_{front,side,back}.png; 0 = none")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress or summary");

@@ -310,14 +310,32 @@ Vector3d Bust::PushOutside(const Vector3d& p, double margin) const {
   const Vector3d q = ToShape(p);
   const double d = shape_->Distance(q);
   if (d >= margin) return p;
-  // Along the normal at q, find where the field reaches `margin`: bracket, then bisect (the field
-  // is a close but not exact distance deep inside, so a single step could miss the shell).
+  // Along the normal at q, find where the field reaches `margin`: bracket, then close in on the
+  // crossing by regula falsi with the Illinois correction (the field is a close but not exact
+  // distance deep inside, so a single step could miss the shell; it is nearly linear along the
+  // normal, so this takes a few steps where bisection took about 17).
   const Vector3d n = shape_->Normal(q);
   double lo = 0, hi = margin - d;
-  for (int it = 0; it < 20 && shape_->Distance(q + hi * n) < margin; ++it) lo = hi, hi *= 1.5;
-  for (int it = 0; it < 40 && hi - lo > 1e-7; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (shape_->Distance(q + mid * n) < margin ? lo : hi) = mid;
+  double f_lo = d - margin, f_hi = shape_->Distance(q + hi * n) - margin;
+  for (int it = 0; it < 20 && f_hi < 0; ++it) {
+    lo = hi, f_lo = f_hi, hi *= 1.5;
+    f_hi = shape_->Distance(q + hi * n) - margin;
+  }
+  int side = 0;       // which end the last step kept: -1 lo, +1 hi
+  double gap = f_hi;  // the field's true excess at hi (f_hi may be halved)
+  for (int it = 0; it < 40 && hi - lo > 1e-7 && gap > 1e-9; ++it) {
+    double t = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+    const double f = shape_->Distance(q + t * n) - margin;
+    if (f < 0) {
+      lo = t, f_lo = f;
+      if (side == -1) f_hi *= 0.5;  // Illinois: the far end stayed twice
+      side = -1;
+    } else {
+      hi = t, f_hi = gap = f;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    }
   }
   const Vector3d out = q + hi * n;
   return identity_ ? out : Vector3d(pose_ * out);

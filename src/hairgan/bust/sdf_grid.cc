@@ -43,9 +43,8 @@ SdfGrid SdfGrid::Build(std::function<double(const Eigen::Vector3d&)> distance,
   g.box_ = Eigen::AlignedBox3d(g.lo_, g.lo_ + g.coarse_h_ * Eigen::Vector3d(g.nx_, g.ny_, g.nz_));
   const int sx = g.nx_ + 1, sy = g.ny_ + 1, sz = g.nz_ + 1;
   g.coarse_.resize(static_cast<size_t>(sx) * sy * sz);
-  // Serial on purpose: a parallel build gave wrong values for mesh busts (a data race not yet
-  // found; see docs/bust.md).
-  for (int64_t k = 0; k < sz; ++k) {
+  // One z slice per task; each sample is written once (the distance must be thread-safe).
+  ParallelFor(0, sz, [&](int64_t k) {
     for (int j = 0; j < sy; ++j) {
       for (int i = 0; i < sx; ++i) {
         const Eigen::Vector3d p = g.lo_ + g.coarse_h_ * Eigen::Vector3d(i, j, k);
@@ -53,7 +52,7 @@ SdfGrid SdfGrid::Build(std::function<double(const Eigen::Vector3d&)> distance,
             static_cast<float>(distance(p));
       }
     }
-  }
+  });
   // Lower bound on the box faces: the smallest face sample minus half a coarse diagonal.
   double face_min = std::numeric_limits<double>::infinity();
   for (int k = 0; k < sz; ++k)

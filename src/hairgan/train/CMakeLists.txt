@@ -1,6 +1,7 @@
 # train: losses, trainer, checkpoints, loader, distributed (DESIGN.md §6, §9). libtorch only.
 add_library(hairgan_train
   distributed.cc
+  evaluate_generator.cc
   loader.cc
   losses.cc
   run_training.cc
@@ -12,7 +13,7 @@ target_link_libraries(hairgan_train PUBLIC hairgan_net hairgan_dataset hairgan_e
 target_compile_options(hairgan_train PRIVATE ${TORCH_CXX_FLAGS})
 
 hairgan_add_test(hairgan_train_test
-  SOURCES losses_test.cc trainer_test.cc
+  SOURCES evaluate_generator_test.cc losses_test.cc trainer_test.cc
   LIBS hairgan_train)
 if(HAIRGAN_BUILD_TESTS)
   add_executable(hairgan_train_dist_worker distributed_worker.cc)

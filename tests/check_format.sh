@@ -9,11 +9,6 @@ cd "${1:-.}"
 command -v clang-format >/dev/null || { echo "clang-format missing: run bash scripts/setup.sh"; exit 1; }
 to_format=(
   src/hairgan/cli/photo_command.cc
-  src/hairgan/photo/photo_test.cc
-  src/hairgan/photo/photo_to_maps.cc
-  src/hairgan/photo/photo_to_maps.h
-  src/hairgan/pipeline/reconstruct_test.cc
-  src/hairgan/synth/synthesize.h
 )
 declare -A listed=()
 for f in "${to_format[@]}"; do listed["$f"]=1; done

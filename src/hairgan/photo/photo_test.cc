@@ -138,8 +138,9 @@ TEST(ReadPhoto, OversizedHeadersAndFoldersAreRefusedByName) {
   const std::string png_path = TempPath("oversized.png");
   WriteBytes(png_path, png);
   EXPECT_EQ(ErrorMessage([&] { ReadPhoto(png_path); }),
-            png_path + ": PNG picture of 12000 x 9000 pixels is larger than hairgan's limit of "
-                       "100000000 pixels");
+            png_path +
+                ": PNG picture of 12000 x 9000 pixels is larger than hairgan's limit of "
+                "100000000 pixels");
 
   // A real JPEG whose start-of-frame claims 20000 x 20000 pixels (height first in the segment).
   std::vector<uint8_t> jpeg;
@@ -157,8 +158,9 @@ TEST(ReadPhoto, OversizedHeadersAndFoldersAreRefusedByName) {
   const std::string jpeg_path = TempPath("oversized.jpg");
   WriteBytes(jpeg_path, jpeg);
   EXPECT_EQ(ErrorMessage([&] { ReadPhoto(jpeg_path); }),
-            jpeg_path + ": JPEG picture of 20000 x 20000 pixels is larger than hairgan's limit "
-                        "of 100000000 pixels");
+            jpeg_path +
+                ": JPEG picture of 20000 x 20000 pixels is larger than hairgan's limit "
+                "of 100000000 pixels");
 
   const std::string folder = TempPath("a_folder");
   fs::create_directories(folder);

@@ -37,9 +37,9 @@ bool PersonMatteBuilt() {
 
 void PhotoOptions::Check() const {
   GetPreset(preset);
-  CheckArgument(landmarks.empty() || landmarks.size() == 68,
-                "photo: landmarks must be 68 points (dlib order), got " +
-                    std::to_string(landmarks.size()));
+  CheckArgument(
+      landmarks.empty() || landmarks.size() == 68,
+      "photo: landmarks must be 68 points (dlib order), got " + std::to_string(landmarks.size()));
   face.Check();
   align.Check();
   mask.Check();

@@ -4,7 +4,7 @@
 //   photo ──DetectFace (dlib: largest face, 68 landmarks)──► landmarks
 //   landmarks ──AlignToBust──► s, t (for the image) and the head rotation r (for the bust)
 //   photo ──WarpToModelSpace(s, t)──► aligned S × S image (the model-space camera of the box)
-//   bust ──PoseBust(r) (bust/pose_bust.h: rotation about the box centre)──► posed bust ──► depth map
+//   bust ──PoseBust(r) (bust/pose_bust.h: turned about the box centre)──► posed bust ──► depth
 //   photo ──ComputePersonMatte (MediaPipe selfie model)──WarpToModelSpace──► person matte
 //   aligned image, person matte ──EstimateHairMask (hair_mask.h) or mask_path──► mask
 //   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──
@@ -65,16 +65,17 @@ struct PhotoResult {
   std::vector<uint8_t> coverage;  // S·S, 1 where the aligned image lies inside the photo
   std::vector<uint8_t> mask;      // S·S hair mask [v·S + u], 1 = hair
   bool mask_from_file = false;    // mask_path was used
-  MaskSpace mask_space = MaskSpace::kAuto;  // the space it was read in (kAuto when not from file)
   HairMaskSeeds mask_seeds;       // GrabCut seeds (empty when mask_from_file)
+  // The space the mask file was read in (kAuto when not from file).
+  MaskSpace mask_space = MaskSpace::kAuto;
   // S × S, 1 channel: the person matte warped like the photo (0 outside it); empty when not
   // computed (mask_from_file, person_matte false, or a build without it).
   Image person;
   // Doubts about the automatic mask (hair touching the edge, headwear suspected, an unusual hair
   // area, no person matte), for the user: printed and written to report.json; not errors.
   std::vector<std::string> warnings;
-  Maps x;                         // [4, S, S], DESIGN.md §3
-  FaceDetection face;             // in photo pixels
+  Maps x;                                          // [4, S, S], DESIGN.md §3
+  FaceDetection face;                              // in photo pixels
   std::vector<Eigen::Vector2d> aligned_landmarks;  // the 68 landmarks in model-image pixels at S
   Alignment alignment;                             // at size S
   Bust posed_bust;                                 // the bust after the head rotation

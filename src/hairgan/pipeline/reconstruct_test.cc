@@ -149,8 +149,8 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
       WriteReconstruction(OutputOptions{}, r, m, out.string(), &timings);
   for (const char* name :
        {"hair.data", "hair.hair", "hair.usda", "hair.ply", "bust.obj", "volume.npy", "x.npy",
-        "aligned.png", "mask.png", "person.png", "orientation.png", "confidence.png", "depth.png", "overlay.png",
-        "views.png", "viewer.html", "report.json"}) {
+        "aligned.png", "mask.png", "person.png", "orientation.png", "confidence.png", "depth.png",
+        "overlay.png", "views.png", "viewer.html", "report.json"}) {
     EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
     EXPECT_GT(fs::file_size(out / name), 0u) << name;
   }

@@ -41,7 +41,7 @@ struct SynthesisOptions {
   ImageWarpOptions image_warp;
   GrowthOptions growth;
   DeformOptions deform;  // with maps: strands bent to follow the image orientation (deform.h)
-  TrimOptions trim;  // with maps: strands cut where seen outside the hair mask (trim_to_mask.h)
+  TrimOptions trim;      // with maps: strands cut where seen outside the hair mask (trim_to_mask.h)
   void Check() const;
 };
 
@@ -52,7 +52,8 @@ struct SynthesisResult {
   CrownCoverStats crown_stats;
   DeformStats deform_stats;  // zero without maps
   TrimStats trim_stats;      // zero without maps
-  double seconds_shape = 0, seconds_field = 0, seconds_growth = 0;  // wall-clock timings
+  // Wall-clock timings.
+  double seconds_shape = 0, seconds_field = 0, seconds_growth = 0;
 };
 
 // Throws InvalidArgument, naming `name` (the file), when the volume is not [3, D, H, W] on a

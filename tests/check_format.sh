@@ -8,7 +8,6 @@ set -uo pipefail
 cd "${1:-.}"
 command -v clang-format >/dev/null || { echo "clang-format missing: run bash scripts/setup.sh"; exit 1; }
 to_format=(
-  src/hairgan/cli/photo_command.cc
 )
 declare -A listed=()
 for f in "${to_format[@]}"; do listed["$f"]=1; done

@@ -1,6 +1,6 @@
 // `hairgan photo PHOTO -o DIR`: the photo → X stage alone (photo/, paper §6.1), for inspection:
-// the aligned photo, the hair mask (editable, and accepted back with --mask), an overlay preview
-// and X as .npy.
+// the files of photo/photo_files.h (the aligned photo, the hair mask, editable and accepted back
+// with --mask, an overlay preview, X as .npy).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -10,10 +10,7 @@
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/mask_options.h"
 #include "hairgan/cli/orient_options.h"
-#include "hairgan/core/file_util.h"
-#include "hairgan/core/threads.h"
-#include "hairgan/io/maps_io.h"
-#include "hairgan/io/png.h"
+#include "hairgan/photo/photo_files.h"
 #include "hairgan/photo/photo_to_maps.h"
 
 namespace hairgan::cli {
@@ -27,22 +24,8 @@ struct PhotoArgs {
 void RunPhoto(const PhotoArgs& args) {
   const Bust bust = LoadBust(args.bust_obj);
   const PhotoResult r = PhotoToMaps(args.options, args.photo, bust);
-  MakeDirectories(args.output);
-  const std::string dir = args.output + "/";
-  WritePng(dir + "aligned.png", r.aligned);
+  const std::vector<std::string> names = WritePhotoFiles(args.output, r);
   const int s = r.aligned.width;
-  WriteAlignedMaskPng(dir + "mask.png", r.mask, s);
-  WritePng(dir + "overlay.png", PhotoOverlay(r));
-  if (!r.person.pixels.empty()) WritePng(dir + "person.png", r.person);
-  if (!r.mask_seeds.labels.empty()) {
-    // GrabCut seeds: black = background, white = hair, dark / light grey = probable ones.
-    static const float kGrey[4] = {0.0f, 1.0f, 0.33f, 0.67f};
-    Image seeds(s, s, 1);
-    for (size_t i = 0; i < r.mask_seeds.labels.size(); ++i)
-      seeds.pixels[i] = kGrey[r.mask_seeds.labels[i] & 3];
-    WritePng(dir + "seeds.png", seeds);
-  }
-  WriteMapsNpy(dir + "x.npy", r.x);
   std::printf(
       "%s: %d face(s), largest %.0f px wide; head rotation x %.1f° y %.1f° z %.1f°%s; "
       "landmark rms %.1f mm\n",
@@ -62,9 +45,10 @@ void RunPhoto(const PhotoArgs& args) {
     std::printf("  %-10s %7.3f s\n", stage.c_str(), seconds);
     total += seconds;
   }
-  std::printf(
-      "  %-10s %7.3f s\nwrote %saligned.png, mask.png, person.png, overlay.png, seeds.png, x.npy\n",
-      "total", total, dir.c_str());
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  std::printf("  %-10s %7.3f s\nwrote %s/{%s}\n", "total", total, args.output.c_str(),
+              list.c_str());
 }
 
 }  // namespace
@@ -75,8 +59,9 @@ void AddPhotoCommand(CLI::App& app) {
       "photo",
       "Photo -> network input X: face landmarks, alignment to the bust, hair mask, orientation "
       "maps. Writes DIR/aligned.png (model-space S x S), mask.png, person.png (person matte), "
-      "overlay.png (directions over the hair; green = detected landmarks, red = bust landmarks), seeds.png (automatic mask's "
-      "GrabCut seeds: black background, white hair, greys probable) and x.npy [4,S,S] uint8 (X x 255, io/maps_io.h)");
+      "overlay.png (directions over the hair; green = detected landmarks, red = bust "
+      "landmarks), seeds.png (automatic mask's GrabCut seeds: black background, white hair, "
+      "greys probable) and x.npy [4,S,S] uint8 (X x 255)");
   cmd->add_option("photo", args->photo, "Portrait photo (JPEG, PNG, ...)")->required();
   cmd->add_option("-o,--output", args->output, "Output folder")->required();
   cmd->add_option("--preset", args->options.preset, "Size preset: paper (1024), cpu (512), tiny")

@@ -6,6 +6,7 @@ add_library(hairgan_photo
   face.cc
   growth_prior.cc
   hair_mask.cc
+  photo_files.cc
   photo_to_maps.cc
   read_photo.cc
   user_mask.cc
@@ -23,7 +24,7 @@ if(TARGET hairgan_net)
 endif()
 
 hairgan_add_test(hairgan_photo_test
-  SOURCES align_test.cc evaluate_masks_test.cc growth_prior_test.cc hair_mask_test.cc photo_test.cc user_mask_test.cc
+  SOURCES align_test.cc evaluate_masks_test.cc growth_prior_test.cc hair_mask_test.cc photo_files_test.cc photo_test.cc user_mask_test.cc
   LIBS hairgan_photo hairgan_io ${OpenCV_LIBS})
 if(TARGET hairgan_photo_test)
   target_compile_definitions(hairgan_photo_test PRIVATE

@@ -203,32 +203,32 @@ Vector3d ProceduralSdf::ToReference(const Vector3d& p) const {
 double ProceduralSdf::HeadReference(const Vector3d& q, bool ears, bool* near_ear) const {
   const Vector3d qa(std::abs(q.x()), q.y(), q.z());
   // Cranium and the forehead in front of it.
-  double d = Ellipsoid(q, Vector3d(0, 1.7712, -0.0151), Vector3d(0.1013, 0.1166, 0.1052));
-  d = Smin(d, Ellipsoid(q, Vector3d(0, 1.7895, 0.0236), Vector3d(0.0839, 0.0826, 0.0894)), 0.02);
+  double d = Ellipsoid(q, Vector3d(0, 1.7711, -0.0152), Vector3d(0.1013, 0.1167, 0.1051));
+  d = Smin(d, Ellipsoid(q, Vector3d(0, 1.7901, 0.0232), Vector3d(0.0841, 0.0821, 0.0896)), 0.02);
   // The face only matters near the front of the head: skip it far away (exact, since each blend
   // leaves the shape unchanged beyond its width and every face primitive lies inside the sphere).
   const double face_bound = Sphere(q, Vector3d(0, 1.70, 0.05), 0.12);
   if (face_bound < std::max(d, 0.0) + 0.03) {
     // Cheeks (cheekbones and the flat side of the face), jaw line to the chin, chin, and the
     // rounded front of the jaws under the lips.
-    d = Smin(d, Ellipsoid(qa, Vector3d(0.0400, 1.7060, 0.0450), Vector3d(0.0437, 0.0535, 0.0560)),
+    d = Smin(d, Ellipsoid(qa, Vector3d(0.0399, 1.7060, 0.0449), Vector3d(0.0438, 0.0539, 0.0561)),
              0.025);
     d = Smin(d,
-             Cone(qa, Vector3d(0.0569, 1.6615, 0.0369), Vector3d(0.0236, 1.6369, 0.0672), 0.0226,
-                  0.0226),
+             Cone(qa, Vector3d(0.0559, 1.6614, 0.0366), Vector3d(0.0258, 1.6390, 0.0642), 0.0233,
+                  0.0233),
              0.02);
-    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.6240, 0.0873), Vector3d(0.0286, 0.0122, 0.0224)), 0.015);
+    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.6241, 0.0870), Vector3d(0.0294, 0.0128, 0.0223)), 0.015);
     d = Smin(d, Ellipsoid(q, Vector3d(0, 1.664, 0.064), Vector3d(0.048, 0.048, 0.040)), 0.02);
     // Brow ridges and eyeballs (shallow sockets: the eyes sit 1 cm behind the brows).
     d = Smin(d,
-             Cone(qa, Vector3d(0.0246, 1.7842, 0.1072), Vector3d(0.0590, 1.7639, 0.0829), 0.0105,
-                  0.0105),
+             Cone(qa, Vector3d(0.0250, 1.7838, 0.1067), Vector3d(0.0583, 1.7652, 0.0821), 0.0109,
+                  0.0109),
              0.02);
-    d = Smin(d, Sphere(qa, Vector3d(0.0427, 1.7458, 0.0905), 0.0108), 0.01);
+    d = Smin(d, Sphere(qa, Vector3d(0.0429, 1.7459, 0.0914), 0.0075), 0.016);
     // Nose: bridge to tip, its root (joins it to the face along its length: no gap behind it), the
     // rounded tip (reaching back into the face) and the nostril wings (closed: the surface stays a
     // sphere topologically).
-    d = Smin(d, Cone(q, Vector3d(0, 1.7532, 0.0987), Vector3d(0, 1.7026, 0.1218), 0.0135, 0.0134),
+    d = Smin(d, Cone(q, Vector3d(0, 1.7541, 0.0982), Vector3d(0, 1.7018, 0.1220), 0.0139, 0.0133),
              0.015);
     d = Smin(d, Cone(q, Vector3d(0, 1.745, 0.095), Vector3d(0, 1.700, 0.100), 0.009, 0.014), 0.008);
     d = Smin(d, Ellipsoid(q, Vector3d(0, 1.697, 0.118), Vector3d(0.0135, 0.011, 0.0185)), 0.006);
@@ -260,10 +260,10 @@ double ProceduralSdf::Body(const Vector3d& p) const {
   const double rx = o_.shoulder_half_width / std::sqrt(1 - (dy / ry) * (dy / ry));
   d = Smin(d, Ellipsoid(p, Vector3d(0, top - dy, -0.03), Vector3d(rx, ry, 0.14)), 0.03);
   // Neck (fitted to the USC head's neck between the jaw and y = 1.55), widening a little below.
-  const double neck_top = o_.chin_y + 0.0719;
+  const double neck_top = o_.chin_y + 0.0714;
   d = Smin(d,
-           Cone(p, Vector3d(0, o_.cut_y - 0.01, -0.0602), Vector3d(0, neck_top, -0.0118), 0.0712,
-                0.0692),
+           Cone(p, Vector3d(0, o_.cut_y - 0.01, -0.0602), Vector3d(0, neck_top, -0.0121), 0.0714,
+                0.0690),
            0.03);
   return d;
 }

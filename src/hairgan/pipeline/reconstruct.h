@@ -64,8 +64,8 @@ struct Reconstruction {
 
 // Where the shipped default model models/hairgan-cpu.pt is looked for, first existing wins: the
 // search order of core/shipped_files.h ($HAIRGAN_MODEL; models/ above the executable's folder,
-// build/hairgan → models/; the source tree's; the install prefix's share/hairgan/). Returns the first
-// candidate when none exists (so the error names it).
+// build/hairgan → models/; the source tree's; the install prefix's share/hairgan/). Returns the
+// first candidate when none exists (so the error names it).
 std::string DefaultModelPath();
 std::vector<std::string> DefaultModelCandidates();
 

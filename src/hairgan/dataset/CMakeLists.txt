@@ -15,6 +15,7 @@ set(HAIRGAN_DATASET_SOURCES
   voxel_mask.cc
   voxelize.cc
   voxelize_bust.cc
+  voxelize_files.cc
 )
 set(HAIRGAN_DATASET_LIBS hairgan_core hairgan_io hairgan_bust hairgan_hairgen hairgan_render)
 if(TARGET hairgan_orient)
@@ -26,7 +27,7 @@ target_include_directories(hairgan_dataset PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_dataset PUBLIC ${HAIRGAN_DATASET_LIBS} nlohmann_json::nlohmann_json)
 
 set(HAIRGAN_DATASET_TESTS test_hair.cc voxel_mask_test.cc voxelize_test.cc voxelize_bust_test.cc
-  pose_test.cc samples_test.cc hairstyle_set_test.cc orient_recipe_test.cc)
+  pose_test.cc samples_test.cc hairstyle_set_test.cc orient_recipe_test.cc voxelize_files_test.cc)
 if(TARGET hairgan_orient)
   list(APPEND HAIRGAN_DATASET_TESTS pairs_test.cc)
 endif()

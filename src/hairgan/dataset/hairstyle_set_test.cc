@@ -1,7 +1,6 @@
 #include "hairgan/dataset/hairstyle_set.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
+#include "hairgan/core/scratch_folder.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/usc_data.h"
 
@@ -16,13 +16,6 @@ namespace hairgan {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ScratchFolder {
-  fs::path path = fs::temp_directory_path() / ("hairgan_hairstyle_set_" + std::to_string(getpid()));
-  ScratchFolder() { fs::remove_all(path); }
-  ~ScratchFolder() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 nlohmann::json ReadJson(const std::string& path) {
   const std::vector<uint8_t> bytes = ReadFileBytes(path);
@@ -43,7 +36,7 @@ HairstyleSetOptions SmallSet(const std::string& output) {
 }
 
 TEST(HairstyleSet, WritesFilesPreviewsAndAManifestThatListsThem) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("hairstyle_set");
   const HairstyleSetSummary s = WriteHairstyleSet(SmallSet(dir / "a"));
   EXPECT_EQ(s.hairstyles, 2);
   EXPECT_EQ(s.files, 4);
@@ -84,7 +77,7 @@ TEST(HairstyleSet, WritesFilesPreviewsAndAManifestThatListsThem) {
 }
 
 TEST(HairstyleSet, SameOptionsSameBytesAndALargerCountExtendsASmallerOne) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("hairstyle_set");
   HairstyleSetOptions o = SmallSet(dir / "a");
   o.mirror = false;
   o.preview = false;
@@ -105,7 +98,7 @@ TEST(HairstyleSet, SameOptionsSameBytesAndALargerCountExtendsASmallerOne) {
 }
 
 TEST(HairstyleSet, OneFamilyAndTheErrors) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("hairstyle_set");
   HairstyleSetOptions o = SmallSet(dir / "bob");
   o.family = "bob";
   o.mirror = false;

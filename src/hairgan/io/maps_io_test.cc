@@ -1,7 +1,6 @@
 #include "hairgan/io/maps_io.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,19 +8,13 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
+#include "hairgan/core/scratch_folder.h"
 #include "hairgan/io/png.h"
 
 namespace hairgan {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ScratchFolder {
-  fs::path path = fs::temp_directory_path() / ("hairgan_maps_io_" + std::to_string(getpid()));
-  ScratchFolder() { fs::create_directories(path); }
-  ~ScratchFolder() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 // [C, H, W] maps whose values sweep [−0.2, 1.2] (clamped when written).
 Maps Sweep(int c, int h, int w) {
@@ -32,7 +25,7 @@ Maps Sweep(int c, int h, int w) {
 }
 
 TEST(MapsIo, WritesUint8AndReadsItBackWithinHalfAStep) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("maps_io");
   const Maps x = Sweep(4, 6, 6);
   WriteMapsNpy(dir / "x.npy", x);
   const NpyArray raw = ReadNpy(dir / "x.npy");
@@ -56,7 +49,7 @@ TEST(MapsIo, WritesUint8AndReadsItBackWithinHalfAStep) {
 }
 
 TEST(MapsIo, ReadsFloat32AsStoredAndRefusesInt8AndWrongShapes) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("maps_io");
   const Maps x = Sweep(4, 3, 3);
   WriteNpy(dir / "f.npy", {4, 3, 3}, x.data.data());
   EXPECT_EQ(ReadMapsNpy(dir / "f.npy").data, x.data);  // not clamped, not quantised
@@ -83,7 +76,7 @@ TEST(MapsIo, ReadsFloat32AsStoredAndRefusesInt8AndWrongShapes) {
 }
 
 TEST(MapsIo, OrientationPngsGiveTheThreeChannelsAsStored) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("maps_io");
   Image ori(5, 5, 3), conf(5, 5, 1);
   for (int v = 0; v < 5; ++v) {
     for (int u = 0; u < 5; ++u) {

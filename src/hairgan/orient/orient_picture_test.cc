@@ -1,7 +1,6 @@
 #include "hairgan/orient/orient_picture.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,6 +8,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/npy.h"
+#include "hairgan/core/scratch_folder.h"
 #include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 #include "hairgan/orient/test_images.h"
@@ -20,18 +20,10 @@ namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTheta = 80 * kPi / 180;  // the stripes' orientation, near vertical
 
-struct ScratchFolder {
-  fs::path path =
-      fs::temp_directory_path() / ("hairgan_orient_picture_" + std::to_string(getpid()));
-  ScratchFolder() { fs::create_directories(path); }
-  ~ScratchFolder() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
 // A 128 × 96 picture of stripes at 80° (period 4.5 px, light noise) with an elliptic hair mask, a
 // reference picture "grows up" on the left half only, and a depth ramp, written as PNG files.
 constexpr int kW = 128, kH = 96;
-OrientPictureFiles WritePictures(const ScratchFolder& dir, int64_t* mask_pixels) {
+OrientPictureFiles WritePictures(const testing::ScratchFolder& dir, int64_t* mask_pixels) {
   Rng rng(5);
   const std::vector<float> grey = testing_images::Grating(kW, kTheta, 4.5, 0.05, rng);
   Image picture(kW, kH, 3), mask(kW, kH, 1), reference(kW, kH, 3), depth(kW, kH, 1);
@@ -61,7 +53,7 @@ OrientPictureFiles WritePictures(const ScratchFolder& dir, int64_t* mask_pixels)
 }
 
 TEST(OrientPicture, NearVerticalStripesGrowDownByDefaultAndFollowTheReference) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("orient_picture");
   int64_t mask_pixels = 0;
   OrientPictureFiles files = WritePictures(dir, &mask_pixels);
   OrientPictureOptions options;
@@ -120,7 +112,7 @@ TEST(OrientPicture, NearVerticalStripesGrowDownByDefaultAndFollowTheReference) {
 }
 
 TEST(OrientPicture, WritesTheLabFilesViewsAndX) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("orient_picture");
   int64_t mask_pixels = 0;
   OrientPictureFiles files = WritePictures(dir, &mask_pixels);
   const OrientedPicture r = OrientPicture(OrientPictureOptions(), files);
@@ -150,7 +142,7 @@ TEST(OrientPicture, WritesTheLabFilesViewsAndX) {
 }
 
 TEST(OrientPicture, NamesTheFileAtFault) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("orient_picture");
   int64_t mask_pixels = 0;
   OrientPictureFiles files = WritePictures(dir, &mask_pixels);
   WritePng(dir / "small.png", Image(10, 10, 1));

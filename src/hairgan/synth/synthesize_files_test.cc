@@ -1,12 +1,12 @@
 #include "hairgan/synth/synthesize_files.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/npy.h"
+#include "hairgan/core/scratch_folder.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
 #include "hairgan/synth/synth_test_util.h"
@@ -16,15 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ScratchFolder {
-  fs::path path = fs::temp_directory_path() / ("hairgan_synth_files_" + std::to_string(getpid()));
-  ScratchFolder() { fs::create_directories(path); }
-  ~ScratchFolder() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
 // A draping synthetic hairstyle voxelised at the tiny preset, written as volume.npy.
-std::string WriteTinyVolume(const ScratchFolder& dir, const Bust& bust) {
+std::string WriteTinyVolume(const testing::ScratchFolder& dir, const Bust& bust) {
   const HairModel hair = synth_test::SyntheticHairstyle(bust, 800, 0.12, 0.25, 0.008, 3);
   const std::string path = dir / "volume.npy";
   WriteVolumeNpy(path, synth_test::VoxelizeForTest(hair, GetPreset("tiny")), /*int8=*/true);
@@ -32,7 +25,7 @@ std::string WriteTinyVolume(const ScratchFolder& dir, const Bust& bust) {
 }
 
 TEST(SynthesizeFiles, WritesTheStrandFilesRoughShapeAndPreviews) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("synth_files");
   const Bust bust = Bust::Procedural();
   const std::string volume = WriteTinyVolume(dir, bust);
   SynthesisFilesOptions options;
@@ -70,7 +63,7 @@ TEST(SynthesizeFiles, WritesTheStrandFilesRoughShapeAndPreviews) {
 }
 
 TEST(SynthesizeFiles, ErrorsNameTheFileOrTheOption) {
-  ScratchFolder dir;
+  const testing::ScratchFolder dir("synth_files");
   const Bust bust = Bust::Procedural();
   const std::string volume = WriteTinyVolume(dir, bust);
   SynthesisFilesOptions options;

@@ -1,6 +1,6 @@
 // Benchmarks of the bust layer: signed-distance queries (the collision workload of hairgen), ray
 // casts, the 1024² depth map, and building the procedural bust. Run on one thread:
-//   build/bench_bust --benchmark_min_time=1
+//   build/bench/hairgan_bust_bench --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
 #include <vector>

@@ -1,5 +1,5 @@
 // Benchmarks of the dataset layer: voxelising a 10k-strand × 100-point hairstyle.
-//   build/src/hairgan/dataset/hairgan_dataset_bench --benchmark_repetitions=5
+//   build/bench/hairgan_dataset_bench --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
 #include "hairgan/core/threads.h"

@@ -1,5 +1,5 @@
 // Hairstyle generation speed at the default size (10,000 strands × 100 points).
-// Run: build/src/hairgan/hairgen/hairgen_bench --benchmark_repetitions=3
+// Run: build/bench/hairgan_hairgen_bench --benchmark_repetitions=3
 // Reports seconds per hairstyle per family; hairstyles/minute = 60 / time.
 #include <benchmark/benchmark.h>
 

@@ -1,5 +1,5 @@
 // Strand file speed and size: a 10,000-strand × 100-point model (1,000,000 points) written and read
-// in each format. Run: build/src/hairgan/io/hairgan_io_bench (or with --benchmark_repetitions=5).
+// in each format. Run: build/bench/hairgan_io_bench (or with --benchmark_repetitions=5).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

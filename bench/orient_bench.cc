@@ -1,6 +1,6 @@
 // Benchmarks of the orientation estimator (orient/orientation.h).
 //
-//   build/src/hairgan/orient/orient_bench --benchmark_filter=. (median of 5 repetitions, wall time)
+//   build/bench/hairgan_orient_bench --benchmark_filter=. (median of 5 repetitions, wall time)
 //
 // BM_EstimateOrientation/S/iterations: the whole estimator (DoG, DFT Gabor bank of 32 orientations,
 // argmax, confidence) on an S×S synthetic strand picture, on ThreadCount() threads.

@@ -1,5 +1,5 @@
 // Render layer benchmark: 10,000 strands × 100 points (a synthetic bob), S = 512 and 1024, on 1 and
-// 2 threads. Run: build/src/hairgan/render/hairgan_render_bench --benchmark_repetitions=5
+// 2 threads. Run: build/bench/hairgan_render_bench --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir="${HAIRGAN_BUILD_DIR:-build}"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHAIRGAN_BUILD_BENCH=ON >/dev/null
-targets=$(ninja -C "$build_dir" -t targets all | sed -n 's/^\([A-Za-z0-9_]*bench\): .*/\1/p' | sort -u)
+targets=$(ninja -C "$build_dir" -t targets all | sed -n 's/^\(hairgan_[a-z]*_bench\): .*/\1/p' | sort -u)
 selected=()
 for t in $targets; do
   if [ $# -eq 0 ]; then selected+=("$t"); continue; fi

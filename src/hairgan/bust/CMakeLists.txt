@@ -13,10 +13,3 @@ target_link_libraries(hairgan_bust PUBLIC hairgan_core)
 hairgan_add_test(hairgan_bust_test
   SOURCES bust_test.cc
   LIBS hairgan_bust hairgan_io)
-
-if(HAIRGAN_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
-  add_executable(bench_bust ${CMAKE_SOURCE_DIR}/bench/bust_bench.cc)
-  target_link_libraries(bench_bust PRIVATE hairgan_bust benchmark::benchmark)
-  set_target_properties(bench_bust PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-endif()

@@ -10,11 +10,3 @@ target_link_libraries(hairgan_hairgen PUBLIC hairgan_core hairgan_bust nlohmann_
 hairgan_add_test(hairgan_hairgen_test
   SOURCES hairgen_test.cc
   LIBS hairgan_hairgen)
-
-if(HAIRGAN_BUILD_BENCH)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(hairgen_bench ${CMAKE_SOURCE_DIR}/bench/hairgen_bench.cc)
-    target_link_libraries(hairgen_bench PRIVATE hairgan_hairgen benchmark::benchmark)
-  endif()
-endif()

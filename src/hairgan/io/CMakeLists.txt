@@ -15,12 +15,6 @@ hairgan_add_test(hairgan_io_test
   SOURCES maps_io_test.cc png_test.cc strand_io_test.cc strand_fuzz_test.cc
   LIBS hairgan_io)
 
-if(HAIRGAN_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
-  add_executable(hairgan_io_bench ${CMAKE_SOURCE_DIR}/bench/io_bench.cc)
-  target_link_libraries(hairgan_io_bench PRIVATE hairgan_io benchmark::benchmark)
-endif()
-
 # OpenVDB orientation volumes (.vdb), with the vision libraries only (the training-only build
 # has no OpenVDB). Debian's libopenvdb-dev ships its FindOpenVDB module here; it needs
 # Boost.Iostreams and TBB.

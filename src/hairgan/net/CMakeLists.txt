@@ -18,8 +18,3 @@ if(TARGET hairgan_net_test)
   # tfjs_graph_test runs the selfie model that scripts/setup.sh puts into models/ on examples/.
   target_compile_definitions(hairgan_net_test PRIVATE HAIRGAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
-
-if(HAIRGAN_BUILD_BENCH)
-  add_executable(hairgan_net_bench ${CMAKE_SOURCE_DIR}/bench/net_bench.cc)
-  target_link_libraries(hairgan_net_bench PRIVATE hairgan_net)
-endif()

@@ -10,9 +10,3 @@ target_link_libraries(hairgan_orient PUBLIC hairgan_core hairgan_io PRIVATE ${Op
 hairgan_add_test(hairgan_orient_test
   SOURCES orientation_test.cc direction_test.cc lab_maps_test.cc orient_picture_test.cc
   LIBS hairgan_orient)
-
-if(HAIRGAN_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
-  add_executable(orient_bench ${CMAKE_SOURCE_DIR}/bench/orient_bench.cc)
-  target_link_libraries(orient_bench PRIVATE hairgan_orient benchmark::benchmark)
-endif()

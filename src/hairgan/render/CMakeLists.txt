@@ -6,9 +6,3 @@ target_link_libraries(hairgan_render PUBLIC hairgan_core hairgan_bust)
 hairgan_add_test(hairgan_render_test
   SOURCES render_test.cc render_bust_test.cc views_test.cc contact_sheet_test.cc
   LIBS hairgan_render hairgan_io)
-
-if(HAIRGAN_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
-  add_executable(hairgan_render_bench ${CMAKE_SOURCE_DIR}/bench/render_bench.cc)
-  target_link_libraries(hairgan_render_bench PRIVATE hairgan_render benchmark::benchmark)
-endif()

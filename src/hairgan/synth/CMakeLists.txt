@@ -18,11 +18,3 @@ target_link_libraries(hairgan_synth PUBLIC hairgan_core hairgan_bust hairgan_io 
 hairgan_add_test(hairgan_synth_test
   SOURCES crown_cover_test.cc rough_shape_test.cc growth_test.cc synthesize_test.cc synthesize_files_test.cc deform_test.cc roundtrip_test.cc trim_to_mask_test.cc
   LIBS hairgan_synth hairgan_hairgen hairgan_dataset)
-
-if(HAIRGAN_BUILD_BENCH)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(hairgan_synth_bench ${CMAKE_SOURCE_DIR}/bench/synth_bench.cc)
-    target_link_libraries(hairgan_synth_bench PRIVATE hairgan_synth benchmark::benchmark)
-  endif()
-endif()

@@ -12,6 +12,7 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/progress.h"
 #include "hairgan/pipeline/reconstruct.h"
+#include "hairgan/pipeline/reconstruction_output.h"
 
 namespace hairgan::cli {
 namespace {

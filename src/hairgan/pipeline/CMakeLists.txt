@@ -1,7 +1,9 @@
 # pipeline: photo → strands, `hairgan reconstruct` (DESIGN.md §1, paper §6).
 add_library(hairgan_pipeline
   evaluate_reconstruction.cc
+  model_lookup.cc
   reconstruct.cc
+  reconstruction_output.cc
 )
 target_include_directories(hairgan_pipeline PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_pipeline PUBLIC hairgan_photo hairgan_net hairgan_synth hairgan_eval hairgan_dataset

@@ -5,9 +5,11 @@
 //   X ──net/ generator (FastGeneratorForward)──► Y [3, D, H, W], in the frame of the turned bust
 //   Y, X, turned bust ──synth/ SynthesizeHair (image-orientation warp + deformation)──► strands
 //          (model space, metres, y up, root first)
-//   ──WriteReconstruction──► the output folder (see WriteReconstruction)
+//   ──WriteReconstruction──► the output folder (pipeline/reconstruction_output.h)
 //
-// The network was trained on hair and bust turned together (dataset/pose.h), so its output lives
+// The generator is found and loaded by pipeline/model_lookup.h.
+//
+// The network was trained on hair and bust turned together (core/pose.h), so its output lives
 // in the frame of the turned bust; strands are grown from that bust's scalp and stay in that frame
 // (they match the photo when rendered with the fixed camera of DESIGN.md §2).
 #pragma once
@@ -18,13 +20,14 @@
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/types.h"
-#include "hairgan/dataset/pose.h"
 #include "hairgan/dataset/samples.h"
 #include "hairgan/eval/hair_defects.h"
 #include "hairgan/eval/image_metrics.h"
 #include "hairgan/net/inference.h"
 #include "hairgan/net/model_file.h"
 #include "hairgan/photo/photo_to_maps.h"
+#include "hairgan/pipeline/model_lookup.h"
+#include "hairgan/render/render.h"
 #include "hairgan/synth/synthesize.h"
 
 namespace hairgan {
@@ -34,7 +37,7 @@ struct ReconstructOptions {
   PhotoOptions photo;
   // Volume → strands.
   SynthesisOptions synthesis;
-  // Generator model file; "" = DefaultModelPath().
+  // Generator model file; "" = DefaultModelPath() (model_lookup.h).
   std::string model_path;
   // How the generator runs (net/inference.h; e.g. bfloat16).
   net::FastForwardOptions forward;
@@ -61,17 +64,6 @@ struct Reconstruction {
   DeformStats deform;
   std::vector<StageTime> timings;
 };
-
-// Where the shipped default model models/hairgan-cpu.pt is looked for, first existing wins: the
-// search order of core/shipped_files.h ($HAIRGAN_MODEL; models/ above the executable's folder,
-// build/hairgan → models/; the source tree's; the install prefix's share/hairgan/). Returns the
-// first candidate when none exists (so the error names it).
-std::string DefaultModelPath();
-std::vector<std::string> DefaultModelCandidates();
-
-// The generator of `path`; throws InvalidArgument "model file not found: PATH" when it is missing
-// (the message tells how to pass --model), else LoadGenerator's errors.
-net::LoadedGenerator LoadModelForReconstruction(const std::string& path);
 
 // The photo options for a generator: `options` with the generator's preset and the orientation
 // recipe of its training data (meta "orient", dataset/orient_recipe.h OrientRecipe; absent = the
@@ -119,63 +111,16 @@ struct ReconstructionMetrics {
 };
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction);
 
+// How views.png and the metrics' front and back renders are drawn: `size` pixels, the turned bust
+// drawn, the strands in the photo's hair colour (MedianMaskedColor; RenderOptions' brown when the
+// mask is empty).
+RenderOptions PreviewRenderOptions(const Reconstruction& reconstruction, int size);
+
 // The maps of a training sample as a PhotoResult (for measuring the pipeline on synthetic data):
 // X as stored, the mask and directions decoded from it (orient/direction.h DecodeMaps), the bust
-// turned by the sample's pose (dataset/pose.h PoseBust), the aligned image = X's direction colours.
+// turned by the sample's pose (bust/pose_bust.h PoseBust), the aligned image = X's direction
+// colours.
 PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation_deg,
                                   const Bust& bust);
-
-struct OutputOptions {
-  // Strand formats written as hair.<ext>: any of WritableStrandExtensions().
-  std::vector<std::string> strand_formats = {".data", ".hair", ".usda", ".ply"};
-  int preview_size = 512;  // pixels per view of views.png, 64 .. 2048
-  bool write_vdb = true;   // volume.vdb too (only in builds with OpenVDB)
-  // bust.obj: the mesh of the turned bust the strands were grown on (model space, metres, y up),
-  // so a DCC tool shows the hair on its head (scripts/blender_import_hair.py --bust).
-  bool write_bust = true;
-  void Check() const;
-};
-
-// Where scripts/blender_import_hair.py is looked for, first existing wins: the search order of
-// core/shipped_files.h without an environment variable (scripts/ above the executable's folder,
-// build/hairgan → scripts/; the source tree's; the install prefix's). "" when none exists.
-std::string BlenderImportScriptPath();
-
-// The command line that opens a reconstruction written by WriteReconstruction into `output_dir`
-// in Blender: `blender --python SCRIPT -- OUTPUT_DIR/hair.data --bust OUTPUT_DIR/bust.obj` (the
-// .hair file when no .data is written; no --bust without bust.obj), paths quoted for a POSIX shell
-// where needed. "" when `script` is empty or neither a .data nor a .hair file is written.
-std::string BlenderCommand(const OutputOptions& options, const std::string& output_dir,
-                           const std::string& script);
-
-// Writes the folder `output_dir`: new, empty, or an earlier reconstruction (with report.json),
-// which is replaced as a whole; any other existing folder is refused (InvalidArgument). Contents:
-//   hair.data / .hair / .usda / .ply   strands (model space, metres, root first)
-//   bust.obj      the turned bust's mesh, the head the strands sit on (OutputOptions::write_bust)
-//   volume.npy [3, D, H, W] float32 (+ volume.vdb)     x.npy [4, S, S] uint8 (maps × 255)
-//   aligned.png   the photo warped into the S × S model-space image
-//   mask.png      the hair mask (white = hair), editable and usable as --mask
-//   person.png    the person matte that bounds the automatic mask (PhotoResult::person, white =
-//                 person), when it was computed
-//   orientation.png, confidence.png, depth.png         the maps X as pictures
-//   overlay.png   [aligned photo | PhotoOverlay: mask tinted, directions, detected (green) and bust
-//                 (red) landmarks]
-//   views.png     front, left, back and right renders of the result on the turned bust, the
-//                 strands in the photo's hair colour (as viewer.html); front and back are
-//                 metrics.front_view / back_view when they are preview_size pixels wide
-//   viewer.html   interactive 3D page (viewer/viewer.h): strands, turned bust, aligned.png as the
-//                 backdrop, hair in the photo's hair colour (MedianMaskedColor of the aligned
-//                 photo inside the mask, also in report.json as hair_color_srgb; none: the
-//                 viewer's default brown)
-//   report.json   photo, model, face count, alignment, timings, metrics, strand statistics,
-//                 "warnings" (PhotoResult::warnings: doubts about the mask; [] when none)
-// Everything is written to a temporary sibling folder first and renamed into place only when
-// complete: on an error `output_dir` is left as it was and no temporary folder remains. Returns the
-// paths written (in `output_dir`).
-std::vector<std::string> WriteReconstruction(const OutputOptions& options,
-                                             const Reconstruction& reconstruction,
-                                             const ReconstructionMetrics& metrics,
-                                             const std::string& output_dir,
-                                             std::vector<StageTime>* timings = nullptr);
 
 }  // namespace hairgan

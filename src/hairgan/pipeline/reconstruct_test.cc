@@ -17,6 +17,7 @@
 #include "hairgan/hairgen/hairstyle_params.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
+#include "hairgan/pipeline/reconstruction_output.h"
 #include "hairgan/render/render.h"
 #include "hairgan/train/loader.h"
 #include "hairgan/train/trainer.h"

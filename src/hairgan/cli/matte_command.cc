@@ -72,6 +72,9 @@ void AddMatteCommand(CLI::App& app) {
   cmd->add_option("--pad-value", args->options.pad_value,
                   "Grey of the letterbox border around a non-square photo, 0..1")
       ->default_val(PersonMatteOptions{}.pad_value);
+  cmd->add_option("--matte-threads", args->options.threads,
+                  "libtorch threads for the model; 0 = --threads (all cores by default)")
+      ->default_val(PersonMatteOptions{}.threads);
   cmd->add_option("--repeats", args->repeats, "Run the matte N times and print the median time")
       ->default_val(1);
   cmd->callback([args]() { RunMatte(*args); });

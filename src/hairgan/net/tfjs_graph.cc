@@ -843,7 +843,29 @@ TfjsGraphModel TfjsGraphModel::Load(const std::string& json_path) {
   return g;
 }
 
-std::vector<torch::Tensor> TfjsGraphModel::Run(const torch::Tensor& input) const {
+namespace {
+
+// libtorch's intra-op thread count for a scope; the previous one is restored.
+class ScopedTorchThreads {
+ public:
+  explicit ScopedTorchThreads(int threads) : previous_(at::get_num_threads()) {
+    if (threads != previous_) at::set_num_threads(threads);
+  }
+  ~ScopedTorchThreads() {
+    if (at::get_num_threads() != previous_) at::set_num_threads(previous_);
+  }
+  ScopedTorchThreads(const ScopedTorchThreads&) = delete;
+  ScopedTorchThreads& operator=(const ScopedTorchThreads&) = delete;
+
+ private:
+  int previous_;
+};
+
+}  // namespace
+
+std::vector<torch::Tensor> TfjsGraphModel::Run(const torch::Tensor& input, int threads) const {
+  CheckArgument(threads >= 0,
+                path_ + ": the thread count must be ≥ 0, got " + std::to_string(threads));
   CheckArgument(input.defined() && input.scalar_type() == torch::kFloat,
                 path_ + ": the input must be a float32 tensor");
   if (!input_shape_.empty()) {
@@ -853,7 +875,7 @@ std::vector<torch::Tensor> TfjsGraphModel::Run(const torch::Tensor& input) const
     CheckArgument(fits, path_ + ": input '" + input_name_ + "' must be " +
                             ShapeString(input_shape_) + " (−1 = any), is " + ShapeString(input));
   }
-  if (at::get_num_threads() != ThreadCount()) at::set_num_threads(ThreadCount());
+  const ScopedTorchThreads thread_scope(threads > 0 ? threads : ThreadCount());
   c10::InferenceMode guard;
   std::vector<Value> values(steps_.size());
   const torch::Tensor x = input.to(torch::kCPU).contiguous();

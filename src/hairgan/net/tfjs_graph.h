@@ -43,8 +43,10 @@
 // Tensors at the graph boundary are NHWC as in TF; inside, every 4-D activation is held as a
 // logical-NCHW libtorch tensor (channels-last in memory) and constants are converted on use.
 // An Add of a per-channel Const right after a conv whose value has no other use is folded into that
-// conv's bias. Intermediate values are freed after their last use. Threads:
-// at::set_num_threads(ThreadCount()) (core/threads.h) on every Run.
+// conv's bias. Intermediate values are freed after their last use. Threads: Run's `threads`
+// argument (0 = ThreadCount(), core/threads.h) is set with at::set_num_threads for the run and
+// the previous count restored afterwards (libtorch's count is process-wide: concurrent Runs with
+// different counts are still correct, only their speed is affected).
 #pragma once
 
 #include <torch/torch.h>
@@ -84,8 +86,9 @@ class TfjsGraphModel {
   // layout (NHWC for 4-D ones), contiguous. Throws InvalidArgument when `input`'s dtype, rank or a
   // dimension that the Placeholder fixes (> 0) differs; FormatError naming the file and node when
   // an op meets shapes it cannot combine (channel counts, broadcasting, the transposed conv's
-  // sizes). Runs under InferenceMode.
-  std::vector<torch::Tensor> Run(const torch::Tensor& input) const;
+  // sizes). Runs under InferenceMode, on `threads` libtorch threads (0 = ThreadCount(); > 0:
+  // that many; see the header comment), else InvalidArgument.
+  std::vector<torch::Tensor> Run(const torch::Tensor& input, int threads = 0) const;
 
   const std::string& path() const { return path_; }
   const std::string& input_name() const { return input_name_; }

@@ -944,6 +944,18 @@ TEST(TfjsGraph, SelfieModelOnTheExamplePhoto) {
   EXPECT_LT(mean(190, 45, 215, 100), 0.05);  // shuttle model
   // The same input gives the same output (no state between runs).
   EXPECT_TRUE(torch::equal(model.Run(x).at(0), y));
+  // A run's thread count is its own: libtorch's count is restored after it, and one thread or
+  // two compute the same matte (to 1e-4: the convolutions sum in another order).
+  at::set_num_threads(2);
+  const torch::Tensor one = model.Run(x, 1).at(0);
+  EXPECT_EQ(at::get_num_threads(), 2);
+  at::set_num_threads(1);
+  const torch::Tensor two = model.Run(x, 2).at(0);
+  EXPECT_EQ(at::get_num_threads(), 1);
+  EXPECT_LT((one - y).abs().max().item<float>(), 1e-4);
+  EXPECT_LT((two - y).abs().max().item<float>(), 1e-4);
+  ExpectError<InvalidArgument>([&] { model.Run(x, -1); },
+                               {path, "the thread count must be ≥ 0, got -1"});
 }
 
 }  // namespace

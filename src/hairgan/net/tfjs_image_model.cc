@@ -26,7 +26,7 @@ TfjsImageModel TfjsImageModel::Load(const std::string& json_path) {
 
 int TfjsImageModel::output_count() const { return static_cast<int>(graph_->output_names().size()); }
 
-std::vector<Image> TfjsImageModel::Run(const Image& image) const {
+std::vector<Image> TfjsImageModel::Run(const Image& image, int threads) const {
   CheckArgument(image.width == width_ && image.height == height_ && image.channels == channels_ &&
                     image.pixels.size() == static_cast<size_t>(width_) * height_ * channels_,
                 path_ + ": the input image must be " + std::to_string(width_) + " x " +
@@ -36,7 +36,7 @@ std::vector<Image> TfjsImageModel::Run(const Image& image) const {
   const torch::Tensor input = torch::from_blob(const_cast<float*>(image.pixels.data()),
                                                {1, height_, width_, channels_}, torch::kFloat);
   std::vector<Image> out;
-  const std::vector<torch::Tensor> results = graph_->Run(input);
+  const std::vector<torch::Tensor> results = graph_->Run(input, threads);
   for (size_t i = 0; i < results.size(); ++i) {
     const torch::Tensor& t = results[i];
     if (t.dim() != 4 || t.size(0) != 1 || t.scalar_type() != torch::kFloat)

@@ -25,8 +25,8 @@ class TfjsImageModel {
   // Runs the graph on `image` (input_width() × input_height() × input_channels(), else
   // InvalidArgument naming both sizes) and returns its outputs in TfjsGraphModel::output_names()
   // order. FormatError (naming the file) for an output that is not [1, H', W', C'], and the graph's
-  // run-time errors. Threads: ThreadCount().
-  std::vector<Image> Run(const Image& image) const;
+  // run-time errors. Threads: `threads` libtorch threads (0 = ThreadCount(); TfjsGraphModel::Run).
+  std::vector<Image> Run(const Image& image, int threads = 0) const;
 
   int input_width() const { return width_; }
   int input_height() const { return height_; }

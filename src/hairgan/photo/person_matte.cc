@@ -63,6 +63,8 @@ std::shared_ptr<const LoadedMatteModel> CachedModel(const std::string& path) {
 void PersonMatteOptions::Check() const {
   CheckArgument(pad_value >= 0 && pad_value <= 1,
                 "person matte pad_value must be in [0, 1], got " + std::to_string(pad_value));
+  CheckArgument(threads >= 0,
+                "person matte threads must be ≥ 0 (0 = all), got " + std::to_string(threads));
 }
 
 std::vector<std::string> PersonMatteModelCandidates() {
@@ -108,7 +110,7 @@ PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& r
   CheckArgument(fitted.data == canvas.data + (off_y * s + off_x) * 3 * sizeof(float),
                 "ComputePersonMatte: resize did not write in place");
 
-  const Image prob = model->model.Run(input).at(0);
+  const Image prob = model->model.Run(input, options.threads).at(0);
   if (prob.width != s || prob.height != s || prob.channels != 1)
     throw FormatError(out.model_path, -1,
                       "not a person matte model: its output is not [1, " + std::to_string(s) +

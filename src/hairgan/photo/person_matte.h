@@ -30,6 +30,12 @@ struct PersonMatteOptions {
   std::string model_path;
   // Grey level of the letterbox border, [0, 1]. 0 (black) follows MediaPipe's own letterboxing.
   double pad_value = 0.0;
+  // libtorch threads for the model (0 = ThreadCount(), core/threads.h). One by default: the
+  // forward is some 150 small convolutions, and with 2 threads each parallel region waits for a
+  // libgomp worker that spins for its core; on a busy machine that wait is a scheduler slice per
+  // region (1 s per matte against 0.03–0.08 s with one thread; docs/photo.md). Libtorch's count is
+  // restored after the matte, so the other stages keep theirs.
+  int threads = 1;
 
   void Check() const;  // throws InvalidArgument naming the field
 };
@@ -62,7 +68,7 @@ void LoadPersonMatteModel(const PersonMatteOptions& options);
 
 // The person matte of `rgb_photo` (3 channels, RGB in [0, 1], any size ≥ 1 × 1). Loads the model
 // if needed (LoadPersonMatteModel's errors); InvalidArgument for an empty or non-RGB image.
-// Threads: hairgan::ThreadCount() (core/threads.h).
+// Threads: options.threads for the model; OpenCV's resizes use its own pool.
 PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& rgb_photo);
 
 }  // namespace hairgan

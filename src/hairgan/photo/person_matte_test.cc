@@ -147,6 +147,10 @@ TEST(PersonMatte, Errors) {
   ExpectError<InvalidArgument>([&] { ComputePersonMatte(options, Image(8, 8, 1)); }, {"RGB"});
   options.pad_value = 2;
   ExpectError<InvalidArgument>([&] { ComputePersonMatte(options, photo); }, {"pad_value"});
+  options.pad_value = 0;
+  options.threads = -1;
+  ExpectError<InvalidArgument>([&] { ComputePersonMatte(options, photo); },
+                               {"threads must be ≥ 0", "-1"});
 }
 
 TEST(PersonMatte, ModelSearchOrder) {

@@ -5,6 +5,7 @@
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/dataset/samples.h"
+#include "hairgan/pipeline/reconstruction_output.h"
 
 namespace hairgan {
 
@@ -74,20 +75,13 @@ ReconstructionEvaluation EvaluateReconstructions(
 
 namespace {
 
+// The metrics of report.json plus the sample's id and volume IoU (nlohmann::json keeps keys
+// sorted, so the text is as before).
 nlohmann::json SampleJson(const SampleReconstructionMetrics& s) {
-  const ReconstructionMetrics& m = s.reconstruction;
-  return {{"id", s.id},
-          {"silhouette_iou", m.image.silhouette_iou},
-          {"silhouette_precision", m.image.precision},
-          {"silhouette_recall", m.image.recall},
-          {"orientation_error_undirected_deg", m.image.undirected_angle_deg},
-          {"orientation_error_directed_deg", m.image.directed_angle_deg},
-          {"volume_iou", s.volume.iou},
-          {"points_inside_bust", m.points_inside_bust},
-          {"scalp_hole_front_px", m.scalp_holes_front.largest},
-          {"scalp_hole_back_px", m.scalp_holes_back.largest},
-          {"standing_strands", m.standing.standing},
-          {"upper_head_strands", m.standing.upper_head_strands}};
+  nlohmann::json j = MetricsJson(s.reconstruction);
+  j["id"] = s.id;
+  j["volume_iou"] = s.volume.iou;
+  return j;
 }
 
 }  // namespace

@@ -62,6 +62,19 @@ nlohmann::json StatsJson(const HairModel& hair) {
 
 }  // namespace
 
+nlohmann::json MetricsJson(const ReconstructionMetrics& m) {
+  return {{"silhouette_iou", m.image.silhouette_iou},
+          {"silhouette_precision", m.image.precision},
+          {"silhouette_recall", m.image.recall},
+          {"orientation_error_undirected_deg", m.image.undirected_angle_deg},
+          {"orientation_error_directed_deg", m.image.directed_angle_deg},
+          {"points_inside_bust", m.points_inside_bust},
+          {"scalp_hole_front_px", m.scalp_holes_front.largest},
+          {"scalp_hole_back_px", m.scalp_holes_back.largest},
+          {"standing_strands", m.standing.standing},
+          {"upper_head_strands", m.standing.upper_head_strands}};
+}
+
 void OutputOptions::Check() const {
   CheckArgument(preview_size >= 64 && preview_size <= 2048,
                 "preview size must be in 64 .. 2048, got " + std::to_string(preview_size));
@@ -198,16 +211,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     report["hair_color_srgb"] =
         hair_color ? nlohmann::json{hair_color->x(), hair_color->y(), hair_color->z()}
                    : nlohmann::json();
-    report["metrics"] = {{"silhouette_iou", metrics.image.silhouette_iou},
-                         {"silhouette_precision", metrics.image.precision},
-                         {"silhouette_recall", metrics.image.recall},
-                         {"orientation_error_undirected_deg", metrics.image.undirected_angle_deg},
-                         {"orientation_error_directed_deg", metrics.image.directed_angle_deg},
-                         {"points_inside_bust", metrics.points_inside_bust},
-                         {"scalp_hole_front_px", metrics.scalp_holes_front.largest},
-                         {"scalp_hole_back_px", metrics.scalp_holes_back.largest},
-                         {"standing_strands", metrics.standing.standing},
-                         {"upper_head_strands", metrics.standing.upper_head_strands}};
+    report["metrics"] = MetricsJson(metrics);
     nlohmann::json stages = nlohmann::json::array();
     for (const StageTime& t : r.timings)
       stages.push_back({{"stage", t.stage}, {"seconds", t.seconds}});

@@ -2,12 +2,19 @@
 // line that opens it in Blender.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "hairgan/pipeline/reconstruct.h"
 
 namespace hairgan {
+
+// The metrics as report.json's "metrics" object (and evaluate-reconstruction's per sample):
+// {"silhouette_iou", "silhouette_precision", "silhouette_recall",
+//  "orientation_error_undirected_deg", "orientation_error_directed_deg", "points_inside_bust",
+//  "scalp_hole_front_px", "scalp_hole_back_px", "standing_strands", "upper_head_strands"}.
+nlohmann::json MetricsJson(const ReconstructionMetrics& metrics);
 
 struct OutputOptions {
   // Strand formats written as hair.<ext>: any of WritableStrandExtensions().

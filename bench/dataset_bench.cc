@@ -2,8 +2,8 @@
 //   build/bench/hairgan_dataset_bench --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
+#include "hairgan/core/pose.h"
 #include "hairgan/core/threads.h"
-#include "hairgan/dataset/pose.h"
 #include "hairgan/dataset/test_hair.h"
 #include "hairgan/dataset/voxelize.h"
 

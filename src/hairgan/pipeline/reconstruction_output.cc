@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <nlohmann/json.hpp>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
 #include "hairgan/core/shipped_files.h"
+#include "hairgan/core/threads.h"
 #include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
@@ -139,14 +141,27 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
       names.push_back(name);
       return (staging / name).string();
     };
+    // The views of views.png that MeasureReconstruction did not draw render on the worker threads
+    // while the files before views.png are written here (in turn, with --threads 1).
+    const int s = r.photo.x.width;
+    const TriangleMesh turned_mesh = r.photo.posed_bust.Mesh();
+    const RenderOptions preview = PreviewRenderOptions(r, options.preview_size);
+    const bool reuse = options.preview_size == s && metrics.front_view.width == s &&
+                       metrics.back_view.width == s;  // measured front and back, drawn like this
+    std::future<std::vector<RenderResult>> rendering =
+        std::async(ThreadCount() > 1 ? std::launch::async : std::launch::deferred, [&] {
+          const std::vector<View> views =
+              reuse ? std::vector<View>{View::kLeft, View::kRight}
+                    : std::vector<View>{View::kFront, View::kLeft, View::kBack, View::kRight};
+          return RenderViews(preview, r.hair, &turned_mesh, views);
+        });
     for (const std::string& ext : options.strand_formats)
       WriteHairModel(path("hair" + ext), r.hair);
-    if (options.write_bust) WriteMeshObj(path("bust.obj"), r.photo.posed_bust.Mesh());
+    if (options.write_bust) WriteMeshObj(path("bust.obj"), turned_mesh);
     WriteVolumeNpy(path("volume.npy"), r.volume, false);
 #if HAIRGAN_HAS_VDB
     if (options.write_vdb) WriteVolumeVdb(path("volume.vdb"), r.volume);
 #endif
-    const int s = r.photo.x.width;
     WriteMapsNpy(path("x.npy"), r.photo.x);
     WritePng(path("aligned.png"), r.photo.aligned);
     WriteAlignedMaskPng(path("mask.png"), r.photo.mask, s);
@@ -161,18 +176,12 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     const std::optional<Eigen::Vector3f> hair_color =
         MedianMaskedColor(r.photo.aligned, r.photo.mask);
     {
-      const RenderOptions ro = PreviewRenderOptions(r, options.preview_size);
-      const Bust& turned = r.photo.posed_bust;
+      const std::vector<RenderResult> rendered = rendering.get();
       std::vector<Image> pictures;
-      if (options.preview_size == s && metrics.front_view.width == s &&
-          metrics.back_view.width == s) {  // MeasureReconstruction drew front and back like this
-        const std::vector<RenderResult> sides =
-            RenderViews(ro, r.hair, &turned, {View::kLeft, View::kRight});
-        pictures = {metrics.front_view, sides[0].color, metrics.back_view, sides[1].color};
+      if (reuse) {
+        pictures = {metrics.front_view, rendered[0].color, metrics.back_view, rendered[1].color};
       } else {
-        for (const RenderResult& v : RenderViews(
-                 ro, r.hair, &turned, {View::kFront, View::kLeft, View::kBack, View::kRight}))
-          pictures.push_back(v.color);
+        for (const RenderResult& v : rendered) pictures.push_back(v.color);
       }
       WritePng(path("views.png"), TileImages(pictures));
     }
@@ -186,7 +195,6 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
       if (hair_color) vo.hair_color = *hair_color;
       vo.head_center = r.photo.posed_bust.HeadCenter();
       vo.photo_path = (staging / "aligned.png").string();
-      const TriangleMesh turned_mesh = r.photo.posed_bust.Mesh();
       WriteViewerPage(vo, r.hair, &turned_mesh, path("viewer.html"));
     }
     nlohmann::json report;

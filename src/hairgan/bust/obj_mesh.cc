@@ -1,7 +1,6 @@
 // OBJ reading and writing of triangle meshes (declared in bust.h).
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
@@ -35,18 +34,36 @@ bool ParseDouble(std::string_view token, double* out) {
 }  // namespace
 
 void WriteMeshObj(const std::string& path, const TriangleMesh& mesh) {
+  // The text is made in memory with std::to_chars (the same characters as printf's "%.7g" and "%d",
+  // several times faster) and written at once.
+  std::string text = "# hairgan bust mesh: " + std::to_string(mesh.vertices.size()) +
+                     " vertices, " + std::to_string(mesh.faces.size()) +
+                     " triangles (model space, metres, y up, CCW seen from outside)\n";
+  text.reserve(text.size() + 40 * mesh.vertices.size() + 24 * mesh.faces.size());
+  char line[96];
+  char* const end = line + sizeof(line);
+  for (const Eigen::Vector3f& v : mesh.vertices) {
+    char* p = line;
+    *p++ = 'v';
+    for (int k = 0; k < 3; ++k) {
+      *p++ = ' ';
+      p = std::to_chars(p, end, static_cast<double>(v[k]), std::chars_format::general, 7).ptr;
+    }
+    *p++ = '\n';
+    text.append(line, p);
+  }
+  for (const Eigen::Vector3i& f : mesh.faces) {
+    char* p = line;
+    *p++ = 'f';
+    for (int k = 0; k < 3; ++k) {
+      *p++ = ' ';
+      p = std::to_chars(p, end, f[k] + 1).ptr;
+    }
+    *p++ = '\n';
+    text.append(line, p);
+  }
   AtomicWrite(path, [&](std::ostream& out) {
-    out << "# hairgan bust mesh: " << mesh.vertices.size() << " vertices, " << mesh.faces.size()
-        << " triangles (model space, metres, y up, CCW seen from outside)\n";
-    char buf[96];
-    for (const Eigen::Vector3f& v : mesh.vertices) {
-      std::snprintf(buf, sizeof(buf), "v %.7g %.7g %.7g\n", v.x(), v.y(), v.z());
-      out << buf;
-    }
-    for (const Eigen::Vector3i& f : mesh.faces) {
-      std::snprintf(buf, sizeof(buf), "f %d %d %d\n", f[0] + 1, f[1] + 1, f[2] + 1);
-      out << buf;
-    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
   });
 }
 

@@ -193,14 +193,15 @@ TEST_F(EvaluateMasksDir, ErrorsNameTheFolderOrFile) {
 // The development set (tests/data/hair_masks/README.md) from the Debian packages that setup
 // installs, at the cpu preset the commands use: the automatic mask (person matte + GrabCut,
 // hair_mask.h) must keep its measured IoU (bands a little below the measurement of docs/photo.md;
-// a better mask raises them), and the doubtful ones must say so: grace_hopper's cap is taken as
-// hair (a headwear warning), facereg's collage gives too little hair for its face; astronaut has no
-// warning.
+// a better mask raises them), and the doubtful ones must say so: grace_hopper's cap is found as
+// headwear (a warning) and left out; astronaut has no warning. facereg's IoU has two outcomes
+// under small changes of its input (0.50 at the cpu preset, 0.37 at paper, 0.12 when GrabCut
+// gives its long black hair to the background): its band keeps the better two.
 TEST(DevelopmentSet, MaskWithinBands) {
   // Lower bound on the IoU per photo.
   const std::map<std::string, double> bands = {
-      {"astronaut", 0.91},   {"grace_hopper", 0.0}, {"face_swapped", 0.80}, {"227943776_1", 0.81},
-      {"230501201_1", 0.87}, {"ab", 0.75},          {"ab-1", 0.67},         {"facereg", 0.09},
+      {"astronaut", 0.92},   {"grace_hopper", 0.15}, {"face_swapped", 0.80}, {"227943776_1", 0.81},
+      {"230501201_1", 0.87}, {"ab", 0.75},           {"ab-1", 0.67},         {"facereg", 0.35},
   };
   EvaluateMasksOptions options;
   options.photo.preset = "cpu";
@@ -224,11 +225,12 @@ TEST(DevelopmentSet, MaskWithinBands) {
   const MaskEvaluationSummary s = SummarizeMaskEvaluations(rows);
   std::printf("mean IoU %.3f, min %.3f over %d photos\n", s.mean_iou, s.min_iou, s.evaluated);
   EXPECT_EQ(s.evaluated, 8);
-  EXPECT_GE(s.mean_iou, 0.61);
+  EXPECT_GE(s.mean_iou, 0.68);
   EXPECT_NE(warnings["grace_hopper"].find("headwear suspected"), std::string::npos)
       << warnings["grace_hopper"];
-  EXPECT_NE(warnings["facereg"].find("times the face's area, outside the usual"), std::string::npos)
-      << warnings["facereg"];
+  EXPECT_NE(warnings["grace_hopper"].find("it is left out and the hair sought beside the face"),
+            std::string::npos)
+      << warnings["grace_hopper"];
   EXPECT_EQ(warnings["astronaut"], "");
 }
 

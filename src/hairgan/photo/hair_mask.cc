@@ -150,6 +150,77 @@ void KeepSeededComponentsAndFillHoles(const cv::Mat& seed, double max_hole_fract
   }
 }
 
+// Colour clusters (CIE L*a*b*, OpenCV's float scale), each a Gaussian: a colour belongs to the
+// set when it lies within a few Mahalanobis units of one of them (a cap of black, white and gold,
+// hair with highlights), which one Gaussian over all of them would not say.
+class ColourClusters {
+ public:
+  // k-means started from samples at evenly spaced lightness quantiles (deterministic), 8 rounds,
+  // then one Gaussian per cluster with `floor` added to its variances. At most one cluster per
+  // 20 samples; empty without samples. At most 8000 samples are used (evenly spaced).
+  static ColourClusters Fit(const std::vector<cv::Vec3f>& samples, int k, double floor) {
+    ColourClusters m;
+    std::vector<Eigen::Vector3d> x;
+    const size_t step = std::max<size_t>(1, samples.size() / 8000);
+    for (size_t i = 0; i < samples.size(); i += step)
+      x.emplace_back(samples[i][0], samples[i][1], samples[i][2]);
+    k = std::min(k, static_cast<int>(x.size() / 20));
+    if (k < 1) return m;
+    std::vector<size_t> order(x.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return x[a][0] < x[b][0]; });
+    std::vector<Eigen::Vector3d> centre(k);
+    for (int j = 0; j < k; ++j) centre[j] = x[order[(2 * j + 1) * x.size() / (2 * k)]];
+    std::vector<int> label(x.size(), 0);
+    for (int round = 0; round < 8; ++round) {
+      for (size_t i = 0; i < x.size(); ++i) {
+        double best = 1e300;
+        for (int j = 0; j < k; ++j) {
+          const double d = (x[i] - centre[j]).squaredNorm();
+          if (d < best) best = d, label[i] = j;
+        }
+      }
+      std::vector<Eigen::Vector3d> sum(k, Eigen::Vector3d::Zero());
+      std::vector<int> count(k, 0);
+      for (size_t i = 0; i < x.size(); ++i) sum[label[i]] += x[i], ++count[label[i]];
+      for (int j = 0; j < k; ++j)
+        if (count[j] > 0) centre[j] = sum[j] / count[j];
+    }
+    for (int j = 0; j < k; ++j) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      int count = 0;
+      for (size_t i = 0; i < x.size(); ++i)
+        if (label[i] == j) mean += x[i], ++count;
+      if (count < 4) continue;
+      mean /= count;
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (size_t i = 0; i < x.size(); ++i)
+        if (label[i] == j) cov += (x[i] - mean) * (x[i] - mean).transpose();
+      cov = cov / count + floor * Eigen::Matrix3d::Identity();
+      Part p;
+      p.mean = mean;
+      p.inverse = cov.inverse();
+      m.parts_.push_back(p);
+    }
+    return m;
+  }
+  bool empty() const { return parts_.empty(); }
+  // The smallest Mahalanobis distance to a cluster's mean (huge when empty).
+  double Distance(const cv::Vec3f& c) const {
+    const Eigen::Vector3d x(c[0], c[1], c[2]);
+    double best = 1e300;
+    for (const Part& p : parts_) best = std::min(best, (x - p.mean).dot(p.inverse * (x - p.mean)));
+    return std::sqrt(best);
+  }
+
+ private:
+  struct Part {
+    Eigen::Vector3d mean;
+    Eigen::Matrix3d inverse;
+  };
+  std::vector<Part> parts_;
+};
+
 // The hair mask bounded by the person matte (the header comment's method).
 std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image& aligned,
                                     const std::vector<Vector2d>& aligned_landmarks,
@@ -179,6 +250,14 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
   const cv::Mat in_person = matte >= options.person_threshold;
   const cv::Mat small_cover =
       coverage.empty() ? cv::Mat(w, w, CV_8U, cv::Scalar(255)) : ShrinkBinary(coverage, s, w);
+  auto samples_of = [&](const cv::Mat& where) {
+    std::vector<cv::Vec3f> out;
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u)
+        if (where.at<uint8_t>(v, u) && small_cover.at<uint8_t>(v, u))
+          out.push_back(lab.at<cv::Vec3f>(v, u));
+    return out;
+  };
 
   // Landmarks, eye line, "up", heights and offsets across the face (metres).
   std::vector<Vector2d> l(aligned_landmarks.size());
@@ -198,36 +277,43 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
   const Vector2d face_centre = 0.5 * (l[0] + l[16]);
   auto across_m = [&](const Vector2d& p) { return (p - face_centre).dot(across) * mpp; };
   const double face_width_m = (l[16] - l[0]).norm() * mpp;
+  const double jaw_half = 0.5 * face_width_m;
 
   // The face: hull of the jaw and the brows (moved brow_drop towards the eyes), shrunk.
   std::vector<Vector2d> face_points(l.begin(), l.begin() + 17);
   for (int i = landmarks68::kBrowBegin; i < landmarks68::kBrowEnd; ++i)
     face_points.push_back(l[i] - options.brow_drop * (l[i] - eye_mid).dot(up) * up);
-  cv::Mat face = FilledHull(face_points, w);
-  cv::erode(face, face, Disk(options.face_shrink * face_width_m / mpp));
+  const cv::Mat face_outline = FilledHull(face_points, w);
+  cv::Mat face;
+  cv::erode(face_outline, face, Disk(options.face_shrink * face_width_m / mpp));
+
+  cv::Mat height(w, w, CV_64F), across_map(w, w, CV_64F);
+  double h_top = h_brow;
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u) {
+      const Vector2d p(u + 0.5, v + 0.5);
+      height.at<double>(v, u) = height_m(p);
+      across_map.at<double>(v, u) = across_m(p);
+      if (in_person.at<uint8_t>(v, u) && std::abs(across_m(p)) < 0.5 * face_width_m)
+        h_top = std::max(h_top, height_m(p));
+    }
+  const double crown_h = h_brow + options.crown_fraction * (h_top - h_brow);
+  const cv::Mat off_centre = cv::abs(across_map);  // metres from the face's centre line
 
   // Skin colour: the cheeks under the eyes and the nose.
-  cv::Mat skin_area = FilledHull({l[1], l[3], l[48], l[31], l[40], l[41]}, w) |
-                      FilledHull({l[15], l[13], l[54], l[35], l[47], l[46]}, w) |
-                      FilledHull({l[28], l[31], l[33], l[35]}, w);
-  std::vector<cv::Vec3f> skin_samples;
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u)
-      if (skin_area.at<uint8_t>(v, u) && small_cover.at<uint8_t>(v, u))
-        skin_samples.push_back(lab.at<cv::Vec3f>(v, u));
+  const cv::Mat skin_area = FilledHull({l[1], l[3], l[48], l[31], l[40], l[41]}, w) |
+                            FilledHull({l[15], l[13], l[54], l[35], l[47], l[46]}, w) |
+                            FilledHull({l[28], l[31], l[33], l[35]}, w);
+  std::vector<cv::Vec3f> skin_samples = samples_of(skin_area);
   ColourModel skin = FitColour(skin_samples, options.colour_variance_floor);
-  // The forehead strip above the inner brows is skin too when its colour is near the cheeks'
-  // (not under a fringe): then it joins the model, whose lightness range widens to the
+  // The forehead strip above the inner brows is skin too when its mean colour is near the
+  // cheeks' (not under a fringe): then it joins the model, whose lightness range widens to the
   // forehead's (often lighter, shinier).
   {
     const Vector2d lift = up * px(options.forehead_strip_m);
     cv::Mat strip = FilledHull({l[19], l[24], l[24] + lift, l[19] + lift}, w);
-    strip &= ~FilledHull(face_points, w);
-    std::vector<cv::Vec3f> forehead;
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u)
-        if (strip.at<uint8_t>(v, u) && small_cover.at<uint8_t>(v, u))
-          forehead.push_back(lab.at<cv::Vec3f>(v, u));
+    strip &= ~face_outline;
+    const std::vector<cv::Vec3f> forehead = samples_of(strip);
     const ColourModel forehead_model = FitColour(forehead, options.colour_variance_floor);
     if (skin.count > 0 && forehead_model.count > 0 &&
         (forehead_model.mean - skin.mean).norm() < options.forehead_delta_e) {
@@ -235,105 +321,161 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
       skin = FitColour(skin_samples, options.colour_variance_floor);
     }
   }
-  cv::Mat height(w, w, CV_64F), skin_like = cv::Mat::zeros(w, w, CV_8U);
-  double h_top = h_brow;
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u) {
-      const Vector2d p(u + 0.5, v + 0.5);
-      const double h = height_m(p);
-      height.at<double>(v, u) = h;
-      if (in_person.at<uint8_t>(v, u) && std::abs(across_m(p)) < 0.5 * face_width_m)
-        h_top = std::max(h_top, h);
-      if (skin.count > 0 &&
-          skin.Distance2(lab.at<cv::Vec3f>(v, u)) < options.skin_distance * options.skin_distance)
-        skin_like.at<uint8_t>(v, u) = 255;
-    }
-  // Skin connected to the face within skin_reach_m: forehead, temples, ears, neck.
-  cv::Mat near_face;
-  cv::dilate(face, near_face, Disk(px(options.skin_reach_m)));
-  cv::Mat face_skin = skin_like & near_face;
+  auto skin_distance = [&](const cv::Vec3f& c) { return std::sqrt(skin.Distance2(c)); };
+  cv::Mat skin_like = cv::Mat::zeros(w, w, CV_8U);
+  if (skin.count > 0)
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u)
+        if (skin_distance(lab.at<cv::Vec3f>(v, u)) < options.skin_distance)
+          skin_like.at<uint8_t>(v, u) = 255;
 
-  // Distance from the head: the posed bust's silhouette above the chin.
+  // Where hair may be: the person inside the photo, within reach of the head (the posed bust's
+  // silhouette above the chin).
   std::vector<uint8_t> sil_full(n);
   for (size_t i = 0; i < n; ++i) sil_full[i] = bust_depth[i] > 0;
   cv::Mat head = ShrinkBinary(sil_full, s, w);
   head.setTo(0, height <= h_chin);
   cv::Mat head_distance;
   cv::distanceTransform(255 - head, head_distance, cv::DIST_L2, 5);
-
-  // Seeds.
-  const double crown_h = h_brow + options.crown_fraction * (h_top - h_brow);
-  cv::Mat labels(w, w, CV_8U, cv::Scalar(cv::GC_PR_BGD));
-  cv::Mat crown = cv::Mat::zeros(w, w, CV_8U);
-  const double jaw_half = 0.5 * face_width_m;
+  cv::Mat inside = cv::Mat::zeros(w, w, CV_8U);
   for (int v = 0; v < w; ++v)
     for (int u = 0; u < w; ++u) {
-      const Vector2d p(u + 0.5, v + 0.5);
-      const double h = height.at<double>(v, u);
-      uint8_t& label = labels.at<uint8_t>(v, u);
       const double reach = head_distance.at<float>(v, u) * mpp;
-      const bool inside = in_person.at<uint8_t>(v, u) &&
-                          reach <= options.max_hair_reach_m * (h > h_chin ? 1.0 : 1.5);
-      if (!inside) {
-        label = cv::GC_BGD;
-        continue;
-      }
-      label = h > h_chin ? cv::GC_PR_FGD : cv::GC_PR_BGD;
-      if (skin_like.at<uint8_t>(v, u)) label = cv::GC_PR_BGD;
-      if (h > crown_h && !skin_like.at<uint8_t>(v, u)) crown.at<uint8_t>(v, u) = 255;
-      const bool neck = h < h_chin && std::abs(across_m(p)) < options.neck_fraction * jaw_half;
-      if (neck || face.at<uint8_t>(v, u) || face_skin.at<uint8_t>(v, u) ||
-          !small_cover.at<uint8_t>(v, u))
-        label = cv::GC_BGD;
+      if (in_person.at<uint8_t>(v, u) && small_cover.at<uint8_t>(v, u) &&
+          reach <= options.max_hair_reach_m * (height.at<double>(v, u) > h_chin ? 1.0 : 1.5))
+        inside.at<uint8_t>(v, u) = 255;
     }
+
+  // The crown: non-skin pixels of the person above crown_h, over the head, eroded.
+  cv::Mat crown = inside & ~skin_like & (height > crown_h) &
+                  (off_centre < options.crown_half_width * face_width_m);
   cv::erode(crown, crown, Disk(px(options.crown_erode_m)));
-  crown &= in_person;
-  // Beside the face, between the mouth and the brows, inside the person and not skin: hair (the
-  // ears are skin; the background is outside the person).
-  cv::Mat sides = cv::Mat::zeros(w, w, CV_8U), person_core;
-  cv::erode(in_person, person_core, Disk(px(options.crown_erode_m)));
+  const ColourClusters crown_colours = ColourClusters::Fit(samples_of(crown), 3, 4.0);
+  // Skin connected to the face within skin_reach_m (forehead, temples, ears, neck) is not hair,
+  // unless the crown's colours explain it better than the skin's (a fringe of hair of the skin's
+  // colour).
+  cv::Mat face_skin;
+  cv::dilate(face, face_skin, Disk(px(options.skin_reach_m)));
+  face_skin &= skin_like;
+  if (!crown_colours.empty())
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u)
+        if (face_skin.at<uint8_t>(v, u)) {
+          const cv::Vec3f c = lab.at<cv::Vec3f>(v, u);
+          if (crown_colours.Distance(c) < skin_distance(c)) face_skin.at<uint8_t>(v, u) = 0;
+        }
+
+  // GrabCut seeds.
+  const double long_hair_h = h_chin - options.long_hair_below_chin * face_width_m;
+  cv::Mat labels(w, w, CV_8U, cv::Scalar(cv::GC_BGD));
   for (int v = 0; v < w; ++v)
     for (int u = 0; u < w; ++u) {
-      const double h = height.at<double>(v, u);
-      if (person_core.at<uint8_t>(v, u) && !skin_like.at<uint8_t>(v, u) &&
-          labels.at<uint8_t>(v, u) != cv::GC_BGD && h < h_brow && h > 0.5 * h_chin &&
-          std::abs(across_m({u + 0.5, v + 0.5})) > 0.5 * face_width_m)
-        sides.at<uint8_t>(v, u) = 255;
+      if (!inside.at<uint8_t>(v, u)) continue;
+      const double h = height.at<double>(v, u), a = off_centre.at<double>(v, u);
+      uint8_t& label = labels.at<uint8_t>(v, u);
+      const bool beside_neck = h > long_hair_h && a > options.long_hair_across * face_width_m;
+      label = h > h_chin || beside_neck ? cv::GC_PR_FGD : cv::GC_PR_BGD;
+      if (skin_like.at<uint8_t>(v, u)) label = cv::GC_PR_BGD;
+      const bool neck = h < h_chin && a < options.neck_fraction * jaw_half;
+      if (neck || face.at<uint8_t>(v, u) || face_skin.at<uint8_t>(v, u)) label = cv::GC_BGD;
     }
+  crown &= labels != cv::GC_BGD;
   if (cv::countNonZero(crown) == 0) {
     warn(
         "no hair-coloured crown found above the brows (bald head, headwear, or hair of the skin's "
         "colour?): the hair mask is a guess; check mask.png or give --mask");
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u)
-        if (in_person.at<uint8_t>(v, u) && height.at<double>(v, u) > crown_h)
-          crown.at<uint8_t>(v, u) = 255;
+    crown = in_person & (height > crown_h);
     if (cv::countNonZero(crown) == 0)
       throw InvalidArgument(
           "EstimateHairMask: the person matte has nothing above the brows; give a hair mask "
           "instead");
   }
   labels.setTo(cv::GC_FGD, crown);
-  if (options.side_seeds) labels.setTo(cv::GC_FGD, sides);
 
-  // The background's colours stay out of GrabCut's models: outside the person the image is one
-  // flat colour (no hair, skin or cloth has it), so the background model learns the face, skin and
-  // clothes, and dark hair is not lost to a dark background.
+  // GrabCut inside the person: outside it the image is one flat colour (no hair, skin or cloth
+  // has it), so the background model learns the face, skin and clothes, and dark hair is not lost
+  // to a dark background. Then the Gabor cue (texture_seed: its reference), the components
+  // touching the definite hair, small holes.
   cv::Mat inside_only = bgr8.clone();
   inside_only.setTo(cv::Scalar(255, 0, 255), ~in_person);
-  cv::Mat cut = labels.clone(), bgd_model, fgd_model;
-  cv::grabCut(inside_only, cut, cv::Rect(), bgd_model, fgd_model, options.grabcut_iterations,
-              cv::GC_INIT_WITH_MASK);
-  cv::Mat hair =
-      ((cut == cv::GC_FGD) | (cut == cv::GC_PR_FGD)) & in_person & (labels != cv::GC_BGD);
-  hair.setTo(0, face | face_skin);
-  // Gabor cue (as without the matte): next to the face and above the eyes, below the crown, drop
-  // "hair" without the crown's strand texture (bare forehead and temples).
-  if (options.texture_ratio > 0)
-    DropUntexturedNearFace(options, small_rgb, crown, face, height, crown_h, mpp, &hair);
-  // Components touching the crown, small holes filled.
-  KeepSeededComponentsAndFillHoles(crown, options.max_hole_fraction, &hair);
-  hair.setTo(0, face | ~in_person);
+  auto cut = [&](const cv::Mat& seed_labels, const cv::Mat& texture_seed) {
+    cv::Mat result = seed_labels.clone(), bgd_model, fgd_model;
+    cv::grabCut(inside_only, result, cv::Rect(), bgd_model, fgd_model, options.grabcut_iterations,
+                cv::GC_INIT_WITH_MASK);
+    cv::Mat hair = ((result == cv::GC_FGD) | (result == cv::GC_PR_FGD)) & in_person &
+                   (seed_labels != cv::GC_BGD);
+    hair.setTo(0, face | face_skin);
+    if (options.texture_ratio > 0 && cv::countNonZero(texture_seed) > 0)
+      DropUntexturedNearFace(options, small_rgb, texture_seed, face, height, crown_h, mpp, &hair);
+    KeepSeededComponentsAndFillHoles(seed_labels == cv::GC_FGD, options.max_hole_fraction, &hair);
+    hair.setTo(0, face | ~in_person);
+    return hair;
+  };
+  cv::Mat hair = cut(labels, crown);
+
+  // Headwear: the hair found above the crown level far in colour from the hair beside the face
+  // (a cap's crown against its band, or a hat against the hair under it). Then the cap — that
+  // hair above the brows of the crown's colours — is left out, and the hair is sought beside the
+  // face: the pixels next to its outline, from the chin to lock_above_brows over the brows, that
+  // are neither of the cap's colours nor skin-coloured (lock_skin_distance) become the definite
+  // hair of a second cut.
+  {
+    std::vector<cv::Vec3f> top, sides;
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u) {
+        if (!hair.at<uint8_t>(v, u)) continue;
+        const double h = height.at<double>(v, u);
+        if (h > crown_h) top.push_back(lab.at<cv::Vec3f>(v, u));
+        if (h < h_brow && h > 0.5 * h_chin && off_centre.at<double>(v, u) > 0.4 * face_width_m)
+          sides.push_back(lab.at<cv::Vec3f>(v, u));
+      }
+    const ColourModel top_model = FitColour(top, 1.0), side_model = FitColour(sides, 1.0);
+    const int min_count = static_cast<int>(std::lround(px(0.01) * px(0.01)));
+    const double delta = (top_model.mean - side_model.mean).norm();
+    if (top_model.count > min_count && side_model.count > min_count &&
+        delta > options.headwear_delta_e) {
+      cv::Mat cap = (hair | crown) & (height > h_brow);
+      if (!crown_colours.empty())
+        for (int v = 0; v < w; ++v)
+          for (int u = 0; u < w; ++u)
+            if (cap.at<uint8_t>(v, u) &&
+                crown_colours.Distance(lab.at<cv::Vec3f>(v, u)) > options.cap_distance)
+              cap.at<uint8_t>(v, u) = 0;
+      cv::morphologyEx(cap, cap, cv::MORPH_CLOSE, Disk(2));
+      cv::dilate(cap, cap, Disk(1));
+      const ColourClusters cap_colours = ColourClusters::Fit(samples_of(cap), 5, 4.0);
+      cv::Mat near;
+      cv::dilate(face_outline, near, Disk(options.lock_band * face_width_m / mpp));
+      const cv::Mat band = near & ~face_outline & inside & ~cap &
+                           (height < h_brow + options.lock_above_brows * face_width_m) &
+                           (height > h_chin) & (off_centre > options.lock_across * face_width_m);
+      cv::Mat locks = cv::Mat::zeros(w, w, CV_8U);
+      for (int v = 0; v < w; ++v)
+        for (int u = 0; u < w; ++u) {
+          const cv::Vec3f c = lab.at<cv::Vec3f>(v, u);
+          if (band.at<uint8_t>(v, u) && cap_colours.Distance(c) > options.cap_distance &&
+              skin_distance(c) > options.lock_skin_distance)
+            locks.at<uint8_t>(v, u) = 255;
+        }
+      char text[260];
+      std::snprintf(text, sizeof text,
+                    "headwear suspected: the top of the head (L*a*b* %.0f %.0f %.0f) differs from "
+                    "the hair beside the face (%.0f %.0f %.0f) by ΔE %.0f; %s: check mask.png or "
+                    "give --mask",
+                    top_model.mean[0], top_model.mean[1], top_model.mean[2], side_model.mean[0],
+                    side_model.mean[1], side_model.mean[2], delta,
+                    cv::countNonZero(locks) > 0
+                        ? "it is left out and the hair sought beside the face"
+                        : "no hair found beside the face, so it is taken as hair");
+      warn(text);
+      if (cv::countNonZero(locks) > 0) {
+        labels.setTo(cv::GC_PR_FGD, labels == cv::GC_FGD);
+        labels.setTo(cv::GC_BGD, cap);
+        labels.setTo(cv::GC_FGD, locks);
+        hair = cut(labels, cv::Mat::zeros(w, w, CV_8U));
+      }
+    }
+  }
 
   // Doubts.
   {
@@ -351,44 +493,19 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
     if (edge > options.border_warning_fraction * w)
       warn("the hair reaches the edge of the photo or of the aligned image (" +
            std::to_string(edge) + " work pixels): hair outside it is missing from the mask");
-    const double face_area = cv::countNonZero(FilledHull(face_points, w));
-    const double fraction = cv::countNonZero(hair) / std::max(1.0, face_area);
-    char text[200];
+    const double fraction =
+        cv::countNonZero(hair) / std::max(1.0, 1.0 * cv::countNonZero(face_outline));
     if (fraction < options.min_hair_to_face || fraction > options.max_hair_to_face) {
+      char text[200];
       std::snprintf(text, sizeof text,
                     "the hair mask is %.2f times the face's area, outside the usual %.2f .. %.2f: "
                     "check mask.png",
                     fraction, options.min_hair_to_face, options.max_hair_to_face);
       warn(text);
     }
-    // Headwear: the crown's colour far from the hair's at the sides of the face.
-    std::vector<cv::Vec3f> top, sides;
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u) {
-        if (!hair.at<uint8_t>(v, u)) continue;
-        const double h = height.at<double>(v, u);
-        if (h > crown_h) top.push_back(lab.at<cv::Vec3f>(v, u));
-        if (h < h_brow && h > 0.5 * h_chin &&
-            std::abs(across_m({u + 0.5, v + 0.5})) > 0.4 * face_width_m)
-          sides.push_back(lab.at<cv::Vec3f>(v, u));
-      }
-    const ColourModel top_model = FitColour(top, 1.0), side_model = FitColour(sides, 1.0);
-    const int min_count = static_cast<int>(std::lround(px(0.01) * px(0.01)));
-    if (top_model.count > min_count && side_model.count > min_count) {
-      const double delta = (top_model.mean - side_model.mean).norm();
-      if (delta > options.headwear_delta_e) {
-        std::snprintf(
-            text, sizeof text,
-            "headwear suspected: the top of the head (L*a*b* %.0f %.0f %.0f) differs from "
-            "the hair beside the face (%.0f %.0f %.0f) by ΔE %.0f; a hat is taken as "
-            "hair: check mask.png or give --mask",
-            top_model.mean[0], top_model.mean[1], top_model.mean[2], side_model.mean[0],
-            side_model.mean[1], side_model.mean[2], delta);
-        warn(text);
-      }
-    }
   }
 
+  // Back to S × S: blurred bilinear up-sampling, threshold ½, inside the person and the photo.
   cv::Mat soft, big;
   hair.convertTo(soft, CV_32F, 1.0 / 255.0);
   if (w < s) {
@@ -435,6 +552,14 @@ void HairMaskOptions::Check() const {
   CheckArgument(skin_distance >= 0 && skin_reach_m >= 0 && colour_variance_floor >= 0,
                 "mask skin_distance, skin_reach_m, colour_variance_floor must be ≥ 0");
   CheckArgument(neck_fraction >= 0 && neck_fraction <= 1, "mask neck_fraction must be in [0, 1]");
+  CheckArgument(crown_half_width > 0 && crown_half_width <= 2,
+                "mask crown_half_width must be in (0, 2]");
+  CheckArgument(long_hair_below_chin >= 0 && long_hair_across >= 0,
+                "mask long_hair_below_chin, long_hair_across must be ≥ 0");
+  CheckArgument(cap_distance > 0 && lock_band > 0 && lock_above_brows >= 0 && lock_across >= 0 &&
+                    lock_skin_distance >= 0,
+                "mask headwear options: cap_distance, lock_band > 0; lock_above_brows, "
+                "lock_across, lock_skin_distance ≥ 0");
   CheckArgument(border_warning_fraction >= 0 && headwear_delta_e > 0 && min_hair_to_face >= 0 &&
                     max_hair_to_face > min_hair_to_face,
                 "mask warning thresholds: border_warning_fraction ≥ 0, headwear_delta_e > 0, "

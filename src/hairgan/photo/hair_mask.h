@@ -6,19 +6,26 @@
 // quarter dropped, colour_variance_floor added) is fitted on the cheeks under the eyes and the nose
 // (landmark polygons), and on the forehead strip forehead_strip_m above the inner brows when that
 // strip's mean is within forehead_delta_e of the cheeks'; skin = within skin_distance
-// (Mahalanobis). GrabCut seeds: definite background = outside the person or farther than
-// max_hair_reach_m from the head silhouette above the chin (1.5 × below it), the face hull (below),
-// skin within skin_reach_m of the face (forehead, temples, ears), the neck column below the chin,
-// pixels outside the photo; definite hair = non-skin person pixels above the brows by more than
-// crown_fraction of the brow → person-top distance, eroded by crown_erode_m (side_seeds: also
-// non-skin pixels beside the face); probable hair = the rest of the person above the chin;
-// probable background = the person below the chin and skin-coloured pixels. Outside the person the
-// image handed to GrabCut is one flat colour, so its background model learns face, skin and
-// clothes, not the real background (dark hair on a dark background stays hair). Then the Gabor
-// cue, the components touching the definite hair, small holes, ∩ person, and the up-sampling as
-// below. Doubts go to `warnings` (hair on the image / photo edge, headwear suspected, an unusual
-// hair area, no non-skin crown); see HairMaskOptions. Still wrong on headwear (a cap is hair),
-// foreheads lighter than the cheeks, dark hair against dark clothes (docs/photo.md).
+// (Mahalanobis). The crown = non-skin person pixels above the brows by more than crown_fraction of
+// the brow → person-top distance and within crown_half_width face widths of the face's centre
+// line, eroded by crown_erode_m; its colours = 3 Gaussian clusters (k-means). GrabCut seeds:
+// definite background = outside the person or farther than max_hair_reach_m from the head
+// silhouette above the chin (1.5 × below it), the face hull (below), skin within skin_reach_m of
+// the face (forehead, temples, ears) unless nearer the crown's colours than the skin's (a fringe of
+// blond hair), the neck column below the chin, pixels outside the photo; definite hair = the
+// crown; probable hair = the rest of the person above the chin and beside the neck down to
+// long_hair_below_chin face widths under it (long hair); probable background = the rest of the
+// person below the chin and skin-coloured pixels. Outside the person the image handed to GrabCut is
+// one flat colour, so its background model learns face, skin and clothes, not the real background
+// (dark hair on a dark background stays hair). Then the Gabor cue, the components touching the
+// definite hair, small holes, ∩ person. Headwear (the hair above the crown level far in colour
+// from the hair beside the face, headwear_delta_e): the cap (that hair above the brows, of the
+// crown's colours) becomes definite background and the pixels next to the face outline that are
+// of neither the cap's nor the skin's colours definite hair, and GrabCut runs again. Then the
+// up-sampling as below. Doubts go to `warnings` (hair on the image / photo edge, headwear, an
+// unusual hair area, no non-skin crown); see HairMaskOptions. Still wrong on the hair under a cap
+// (grey locks of the skin's lightness), foreheads lighter than the cheeks, dark hair against dark
+// clothes, the hairline's rim, and collages (docs/photo.md).
 //
 // Without a person matte (empty `person`): OpenCV GrabCut (iterated graph cuts on colour Gaussian
 // mixtures, Rother et al. 2004), run on the aligned model-space image shrunk to `work_size`²,
@@ -80,8 +87,21 @@ struct HairMaskOptions {
   // mean colour is within forehead_delta_e (ΔE) of the cheeks'.
   double forehead_strip_m = 0.02, forehead_delta_e = 15.0;
   double skin_reach_m = 0.08;  // m, skin this close to the face is not hair, ≥ 0
-  bool side_seeds = false;     // non-skin person pixels beside the face are definite hair
   double neck_fraction = 0.6;  // below the chin, |across| < this × half the jaw is neck, [0, 1]
+  // The crown seed lies within this × the face width (landmarks 0–16) of the face's centre
+  // line, (0, 2] (not a neighbour's hair in a group photo or a collage).
+  double crown_half_width = 0.6;
+  // Long hair: the person down to long_hair_below_chin × the face width below the chin, farther
+  // than long_hair_across × the face width from its centre line, is probable hair (beside the
+  // neck), ≥ 0.
+  double long_hair_below_chin = 0.5, long_hair_across = 0.5;
+  // Headwear (the headwear warning): the cap is the hair above the brows within cap_distance
+  // (Mahalanobis) of the crown's colour clusters; the hair beside the face is sought within
+  // lock_band × the face width outside its outline, from the chin to lock_above_brows × the face
+  // width above the brows, farther than lock_across × the face width from its centre line,
+  // farther than cap_distance from the cap's colours and lock_skin_distance from the skin's.
+  double cap_distance = 3.0, lock_band = 0.25, lock_above_brows = 0.1, lock_across = 0.35;
+  double lock_skin_distance = 2.0;
   // Doubt warnings: more hair pixels than this × work_size on the image / photo edge; the crown's
   // mean colour farther than this (ΔE, CIE76) from the hair beside the face; a hair area outside
   // [min, max] × the face hull's.

@@ -110,6 +110,24 @@ TEST(EstimateHairMask, RejectsInconsistentInputs) {
   HairMaskOptions bad;
   bad.max_hair_reach_m = 0.01;
   EXPECT_THROW(bad.Check(), InvalidArgument);
+  auto message = [](const HairMaskOptions& options) {
+    try {
+      options.Check();
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  HairMaskOptions wide;
+  wide.crown_half_width = 0;
+  EXPECT_NE(message(wide).find("crown_half_width"), std::string::npos) << message(wide);
+  HairMaskOptions long_hair;
+  long_hair.long_hair_below_chin = -0.1;
+  EXPECT_NE(message(long_hair).find("long_hair_below_chin"), std::string::npos)
+      << message(long_hair);
+  HairMaskOptions cap;
+  cap.lock_band = 0;
+  EXPECT_NE(message(cap).find("headwear options"), std::string::npos) << message(cap);
 }
 
 }  // namespace

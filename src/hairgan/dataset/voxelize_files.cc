@@ -1,12 +1,12 @@
 #include "hairgan/dataset/voxelize_files.h"
 
 #include <algorithm>
-#include <chrono>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/npy.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/dataset/volume_preview.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
@@ -36,9 +36,9 @@ VoxelizedFile VoxelizeFile(const VoxelizeFilesOptions& options, const std::strin
   const VoxelGrid grid(GetPreset(options.preset));
   VoxelizedFile out;
   out.hair = ReadHairModel(strands_path);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   out.volume = VoxelizeStrands(options.voxelize, out.hair, grid, bust, &out.stats);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = stopwatch.Seconds();
   if (!options.npy.empty()) WriteVolumeNpy(options.npy, out.volume, options.int8);
 #if HAIRGAN_HAS_VDB
   if (!options.vdb.empty()) WriteVolumeVdb(options.vdb, out.volume);

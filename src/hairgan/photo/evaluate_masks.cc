@@ -1,7 +1,6 @@
 #include "hairgan/photo/evaluate_masks.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
@@ -10,6 +9,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/eval/reference_mask.h"
 #include "hairgan/io/png.h"
 #include "hairgan/photo/face.h"
@@ -121,7 +121,7 @@ MaskEvaluation EvaluateMask(const EvaluateMasksOptions& options, const std::stri
   // GrabCut (the automatic mask) initialises its colour models with k-means on OpenCV's global
   // random generator, so without a fixed state a photo's mask would depend on what ran before it.
   cv::setRNGSeed(kEvaluationSeed);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   std::optional<PhotoResult> r;
   try {
     r.emplace(PhotoToMaps(options.photo, photo_path, bust));
@@ -133,7 +133,7 @@ MaskEvaluation EvaluateMask(const EvaluateMasksOptions& options, const std::stri
     e.error = error.what();
     return e;
   }
-  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  e.seconds = stopwatch.Seconds();
   for (const auto& [stage, seconds] : r->timings)
     if (stage == "mask")
       e.mask_seconds = seconds;

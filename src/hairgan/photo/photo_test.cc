@@ -281,8 +281,8 @@ TEST(PhotoToMaps, AstronautAlignedOntoTheBust) {
   EXPECT_LT(std::abs(r.alignment.pose.angle_y_deg), 30);
   // Timings of all stages are reported.
   ASSERT_EQ(r.timings.size(), 12u);
-  EXPECT_EQ(r.timings.front().first, "read");
-  EXPECT_EQ(r.timings.back().first, "encode");
+  EXPECT_EQ(r.timings.front().stage, "read");
+  EXPECT_EQ(r.timings.back().stage, "encode");
 }
 
 TEST(PhotoToMaps, AstronautMaskCoversHairNotFace) {

@@ -1,28 +1,25 @@
 #include "hairgan/photo/photo_to_maps.h"
 
-#include <chrono>
 #include <cmath>
 
 #include "hairgan/bust/pose_bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/photo/read_photo.h"
 
 namespace hairgan {
 namespace {
 
+// Appends each stage's time to `timings` when it is done.
 class StageTimer {
  public:
-  explicit StageTimer(std::vector<std::pair<std::string, double>>* timings) : timings_(timings) {}
-  void Done(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    timings_->emplace_back(stage, std::chrono::duration<double>(now - last_).count());
-    last_ = now;
-  }
+  explicit StageTimer(std::vector<StageTime>* timings) : timings_(timings) {}
+  void Done(const std::string& stage) { timings_->push_back({stage, stopwatch_.Lap()}); }
 
  private:
-  std::vector<std::pair<std::string, double>>* timings_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::vector<StageTime>* timings_;
+  Stopwatch stopwatch_;
 };
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/core/types.h"
 #include "hairgan/orient/direction.h"
 #include "hairgan/orient/orientation.h"
@@ -86,7 +87,7 @@ struct PhotoResult {
   // loads, 0 once cached in the process), detect, align, warp, matte (the person matte of the
   // photo and its warp; 0 when not computed), depth, mask, orient,
   // prior (growth prior field), directions (ambiguity + diffusion), encode.
-  std::vector<std::pair<std::string, double>> timings;
+  std::vector<StageTime> timings;
 };
 
 // Whether this build has the person matte (it needs libtorch's net layer).

@@ -3,11 +3,11 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "hairgan/bust/pose_bust.h"
 #include "hairgan/core/errors.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/net/inference.h"
 #include "hairgan/orient/direction.h"
@@ -17,14 +17,6 @@
 #include "hairgan/viewer/viewer.h"
 
 namespace hairgan {
-
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
 
 void ReconstructOptions::Check() const {
   photo.Check();
@@ -42,7 +34,7 @@ Reconstruction StartReconstruction(const ReconstructOptions& options, PhotoResul
                     preset.name + ") expects " + std::to_string(preset.image_size) + "²");
   Reconstruction r(std::move(photo));
   r.preset = preset;
-  for (const auto& [stage, seconds] : r.photo.timings) r.timings.push_back({stage, seconds});
+  r.timings = r.photo.timings;
   return r;
 }
 
@@ -53,7 +45,7 @@ Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResul
   Reconstruction r =
       StartReconstruction(options, std::move(photo), generator.preset, "the model's preset");
 
-  auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   at::set_num_threads(ThreadCount());
   {
     torch::NoGradGuard no_grad;
@@ -61,7 +53,7 @@ Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResul
     net::Generator g = generator.generator;  // shares the module
     r.volume = net::VolumeFromTensor(net::FastGeneratorForward(g, in, options.forward));
   }
-  r.timings.push_back({"generator", SecondsSince(start)});
+  r.timings.push_back({"generator", stopwatch.Seconds()});
   SynthesizeReconstruction(options, "the network's output volume", &r);
   return r;
 }
@@ -77,7 +69,7 @@ Reconstruction ReconstructFromVolume(const ReconstructOptions& options, PhotoRes
 void SynthesizeReconstruction(const ReconstructOptions& options, const std::string& volume_name,
                               Reconstruction* out) {
   Reconstruction& r = *out;
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   SynthesisResult synthesis =
       SynthesizeHair(options.synthesis, r.volume, r.photo.posed_bust, &r.photo.x, volume_name);
   r.hair = std::move(synthesis.hair);
@@ -85,7 +77,7 @@ void SynthesizeReconstruction(const ReconstructOptions& options, const std::stri
   r.deform = synthesis.deform_stats;
   CheckArgument(!r.hair.strands.empty(),
                 volume_name + " covers no part of the scalp: no strand could grow");
-  r.timings.push_back({"synthesis", SecondsSince(start)});
+  r.timings.push_back({"synthesis", stopwatch.Seconds()});
 }
 
 PhotoOptions PhotoOptionsForModel(const PhotoOptions& options,
@@ -105,9 +97,9 @@ Reconstruction Reconstruct(const ReconstructOptions& options, const std::string&
   options.Check();
   const std::string model_path =
       options.model_path.empty() ? DefaultModelPath() : options.model_path;
-  auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   const net::LoadedGenerator generator = LoadModelForReconstruction(model_path);
-  const double load_seconds = SecondsSince(start);
+  const double load_seconds = stopwatch.Seconds();
   const PhotoOptions photo_options = PhotoOptionsForModel(options.photo, generator, model_path);
   PhotoResult photo = PhotoToMaps(photo_options, photo_path, bust);
   photo.timings.insert(photo.timings.begin(), {"load model", load_seconds});

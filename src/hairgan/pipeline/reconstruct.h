@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/core/types.h"
 #include "hairgan/dataset/samples.h"
 #include "hairgan/eval/hair_defects.h"
@@ -43,12 +44,6 @@ struct ReconstructOptions {
   net::FastForwardOptions forward;
   // Throws InvalidArgument naming the field.
   void Check() const;
-};
-
-// Wall-clock seconds of one stage, in the order the stages ran.
-struct StageTime {
-  std::string stage;
-  double seconds = 0;
 };
 
 struct Reconstruction {

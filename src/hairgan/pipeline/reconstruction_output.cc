@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <future>
 #include <nlohmann/json.hpp>
@@ -12,6 +11,7 @@
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/npy.h"
 #include "hairgan/core/shipped_files.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
@@ -30,10 +30,6 @@ namespace hairgan {
 namespace fs = std::filesystem;
 
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // One channel of X as a grey picture.
 Image MapChannel(const Maps& x, int channel) {
@@ -121,7 +117,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
                                              const std::string& output_dir,
                                              std::vector<StageTime>* timings) {
   options.Check();
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   const fs::path out = fs::absolute(output_dir).lexically_normal();
   CheckArgument(!out.filename().empty(), "output folder '" + output_dir + "' has no name");
   CheckArgument(!fs::exists(out) || fs::is_directory(out),
@@ -245,7 +241,7 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     fs::remove_all(staging, ignored);
     throw;
   }
-  if (timings) timings->push_back({"write", SecondsSince(start)});
+  if (timings) timings->push_back({"write", stopwatch.Seconds()});
   std::vector<std::string> written;
   for (const std::string& name : names) written.push_back((out / name).string());
   return written;

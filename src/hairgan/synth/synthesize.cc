@@ -1,17 +1,13 @@
 #include "hairgan/synth/synthesize.h"
 
-#include <chrono>
 #include <cmath>
 
 #include "hairgan/core/errors.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/core/threads.h"
 
 namespace hairgan {
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
 
 // Blends the image orientation map into the field voxels just behind the front surface.
 void WarpFieldWithImageMap(const ImageWarpOptions& options, const Maps& maps,
@@ -115,17 +111,15 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
     CheckArgument(maps->channels >= 3 && maps->width == maps->height && maps->width >= volume.width,
                   "maps: need [>= 3, S, S] with S >= the volume width");
   }
-  auto t0 = std::chrono::steady_clock::now();
+  Stopwatch stopwatch;
   CrownCoverStats crown_stats;
   const Volume covered = CoverCrown(options.crown, volume, bust, &crown_stats);
   RoughShape shape = BuildRoughShape(options.rough_shape, covered);
-  const double t_shape = Seconds(t0);
-  t0 = std::chrono::steady_clock::now();
+  const double t_shape = stopwatch.Lap();
   GrowthField field = BuildGrowthField(options.field, covered, shape);
   if (maps && options.image_warp.enabled)
     WarpFieldWithImageMap(options.image_warp, *maps, shape, &field);
-  const double t_field = Seconds(t0);
-  t0 = std::chrono::steady_clock::now();
+  const double t_field = stopwatch.Lap();
   GrowthStats stats;
   HairModel hair = GrowStrands(options.growth, field, shape, bust, &stats);
   DeformStats deform_stats;
@@ -137,7 +131,7 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   SynthesisResult result{std::move(hair), shape, stats, crown_stats, deform_stats, trim_stats};
   result.seconds_shape = t_shape;
   result.seconds_field = t_field;
-  result.seconds_growth = Seconds(t0);
+  result.seconds_growth = stopwatch.Lap();
   return result;
 }
 

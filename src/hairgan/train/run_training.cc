@@ -11,6 +11,7 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/progress.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/dataset/samples.h"
 #include "hairgan/eval/volume_metrics.h"
@@ -159,7 +160,7 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
   auto old_int = std::signal(SIGINT, HandleStopSignal);
   auto old_term = std::signal(SIGTERM, HandleStopSignal);
   Progress progress("train", options.iterations - trainer.step(), options.quiet || !writer);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   // Model files carry how their data's orientation maps were made (dataset/samples.h
   // OrientRecipe), so reconstruct computes a photo's maps the same way.
   const nlohmann::json orient =
@@ -201,8 +202,7 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
                     "D %.4g (W %.4g GP %.3g) G %.4g (content %.4g style %.4g)", r.loss_d,
                     r.wasserstein, r.gradient_penalty, r.loss_g, r.content, r.style);
       progress.SetStatus(status);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds = stopwatch.Seconds();
       if (writer && (r.step % options.log_every == 0 || r.step == options.iterations)) {
         char line[256];
         std::snprintf(line, sizeof(line), "%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3f",
@@ -242,7 +242,7 @@ TrainSummary RunTraining(const TrainOptions& options, const std::string& data_di
   progress.Finish();
   if (summary.checkpoint.empty() || trainer.step() % options.checkpoint_every != 0) save();
   summary.last_step = trainer.step();
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.seconds = stopwatch.Seconds();
   return summary;
 }
 

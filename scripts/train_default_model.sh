@@ -33,7 +33,7 @@ shards=8
 [ -x "$hg" ] || { echo "train_default_model: $hg not built; run bash scripts/setup.sh first" >&2; exit 1; }
 mkdir -p "$work"
 
-# The hairstyles (about 10 min; manifest.json is written last, so an interrupted run starts again).
+# The hairstyles (about 10 min; an interrupted run keeps the hairstyles it finished).
 if [ ! -f "$work/hairstyles/manifest.json" ]; then
   "$hg" hairstyles --count "$count" --seed 2027 -o "$work/hairstyles"
 fi

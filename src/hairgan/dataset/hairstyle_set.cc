@@ -53,18 +53,50 @@ void HairstyleSetOptions::Check() const {
   if (!family.empty()) ParseFamily(family);  // throws with the list of valid names
 }
 
+namespace {
+
+// The options that decide a set's bytes (all of the manifest but its list). `count` is left out:
+// a larger count extends a smaller one.
+nlohmann::json SetHeader(const HairstyleSetOptions& options) {
+  nlohmann::json header;
+  header["generator"] = "hairgan hairstyles";
+  header["seed"] = options.seed;
+  header["strands"] = options.strands;
+  header["points"] = options.points;
+  header["family"] = options.family.empty() ? "mix" : options.family;
+  header["mirror"] = options.mirror;
+  header["preview"] = options.preview ? options.preview_size : 0;
+  return header;
+}
+
+// The folder's resume record (kHairstyleResumeFile): written before the first hairstyle, it says which
+// options the files already there were made with. Returns whether files of an interrupted run with
+// the same options may be kept; throws InvalidArgument when the folder holds a set made with
+// other options.
+bool PrepareResume(const HairstyleSetOptions& options, const nlohmann::json& header) {
+  const std::string record = options.output + "/" + kHairstyleResumeFile;
+  if (fs::exists(record)) {
+    const std::vector<uint8_t> bytes = ReadFileBytes(record);
+    const nlohmann::json old = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+    if (old == header) return true;
+    throw InvalidArgument(options.output + " holds hairstyles made with other options (" +
+                          record + ": " + old.dump() + "); write to another folder or delete it");
+  }
+  AtomicWrite(record, [&](std::ostream& out) { out << header.dump(2) << "\n"; });
+  return false;
+}
+
+}  // namespace
+
 HairstyleSetSummary WriteHairstyleSet(const HairstyleSetOptions& options) {
   options.Check();
   MakeDirectories(options.output);
   const Bust bust = Bust::Procedural();
-  nlohmann::json manifest;
-  manifest["generator"] = "hairgan hairstyles";
-  manifest["seed"] = options.seed;
+  const nlohmann::json header = SetHeader(options);
+  const bool resume = PrepareResume(options, header);
+  nlohmann::json manifest = header;
+  manifest.erase("preview");
   manifest["count"] = options.count;
-  manifest["strands"] = options.strands;
-  manifest["points"] = options.points;
-  manifest["family"] = options.family.empty() ? "mix" : options.family;
-  manifest["mirror"] = options.mirror;
   nlohmann::json& list = manifest["hairstyles"];
   list = nlohmann::json::array();
   HairstyleSetSummary summary;
@@ -76,10 +108,16 @@ HairstyleSetSummary WriteHairstyleSet(const HairstyleSetOptions& options) {
                                  : RandomHairstyleParams(ParseFamily(options.family), rng);
     params.strand_count = options.strands;
     params.points_per_strand = options.points;
-    const HairModel model = GenerateHairstyle(params, bust);
+    // When the last file written for hairstyle k exists, an interrupted run wrote all of its files
+    // (each write is atomic), and they are kept.
+    const std::string last = IndexedName(
+        k, std::string(options.mirror ? "_mirror" : "") + (options.preview ? ".png" : ".data"));
+    const bool done = resume && fs::exists(options.output + "/" + last);
+    HairModel model;
+    if (!done) model = GenerateHairstyle(params, bust);
     auto write = [&](const HairModel& m, const std::string& suffix, bool mirrored) {
       const std::string file = IndexedName(k, suffix + ".data");
-      WriteUscDataFile(options.output + "/" + file, m);
+      if (!done) WriteUscDataFile(options.output + "/" + file, m);
       ++summary.files;
       nlohmann::json entry;
       entry["index"] = k;
@@ -90,14 +128,15 @@ HairstyleSetSummary WriteHairstyleSet(const HairstyleSetOptions& options) {
       entry["params"] = ToJson(params);
       if (options.preview) {
         const std::string png = IndexedName(k, suffix + ".png");
-        WritePng(options.output + "/" + png, Preview(m, bust, options.preview_size));
+        if (!done) WritePng(options.output + "/" + png, Preview(m, bust, options.preview_size));
         entry["preview"] = png;
       }
       list.push_back(entry);
     };
     write(model, "", false);
-    if (options.mirror) write(MirrorHairModel(model), "_mirror", true);
+    if (options.mirror) write(done ? model : MirrorHairModel(model), "_mirror", true);
     ++summary.hairstyles;
+    summary.kept += done ? 1 : 0;
     progress.SetStatus(FamilyName(params.family));
     progress.Advance();
   }

@@ -12,6 +12,11 @@
 //                        "params": {...hairgen/hairstyle_params.h ToJson...},
 //                        "preview": "hairstyle_00000.png"}, ... ] }
 //     (entries in file order: each hairstyle, then its mirror image; "preview" only with previews)
+//   DIR/resume.json                   the options the files were made with (kHairstyleResumeFile)
+//
+// manifest.json is written last. A run that is interrupted and started again with the same
+// options keeps the hairstyles whose files are all there (every write is atomic) and makes the
+// rest; a folder made with other options is refused rather than mixed.
 //
 // Hairstyle k draws its parameters from Rng::ForTask(seed, k) (SampleHairstyleParams from the
 // USC-HairSalon mix, or RandomHairstyleParams of one family), so the same options give the same
@@ -38,8 +43,11 @@ struct HairstyleSetOptions {
   void Check() const;      // throws InvalidArgument naming the flag
 };
 
+inline constexpr const char* kHairstyleResumeFile = "resume.json";
+
 struct HairstyleSetSummary {
-  int64_t hairstyles = 0;  // hairstyles generated (count)
+  int64_t hairstyles = 0;  // hairstyles in the set (count)
+  int64_t kept = 0;        // of them, kept from an interrupted run with the same options
   int64_t files = 0;       // strand files written (count, twice that with mirror)
   std::string manifest;    // path of manifest.json
 };

@@ -97,6 +97,37 @@ TEST(HairstyleSet, SameOptionsSameBytesAndALargerCountExtendsASmallerOne) {
   EXPECT_FALSE(ReadJson(dir / "a/manifest.json")["hairstyles"][0].contains("preview"));
 }
 
+TEST(HairstyleSet, AnInterruptedRunResumesAndKeepsTheFinishedHairstyles) {
+  const testing::ScratchFolder dir("hairstyle_set");
+  HairstyleSetOptions o = SmallSet(dir / "a");
+  o.count = 3;
+  WriteHairstyleSet(o);
+  const nlohmann::json whole = ReadJson(dir / "a/manifest.json");
+  // An interruption during hairstyle 1: its mirror preview (its last file) and everything after
+  // it missing, no manifest; hairstyle 0's data file marked so that a rewrite would show.
+  fs::remove(dir / "a/hairstyle_00001_mirror.png");
+  for (const char* f : {"hairstyle_00002.data", "hairstyle_00002_mirror.data",
+                        "hairstyle_00002.png", "hairstyle_00002_mirror.png", "manifest.json"})
+    fs::remove(dir / "a/" + f);
+  const std::vector<uint8_t> second = ReadFileBytes(dir / "a/hairstyle_00001.data");
+  std::ofstream(dir / "a/hairstyle_00000.data", std::ios::app) << "kept";
+  const std::vector<uint8_t> marked = ReadFileBytes(dir / "a/hairstyle_00000.data");
+  const HairstyleSetSummary s = WriteHairstyleSet(o);
+  EXPECT_EQ(s.hairstyles, 3);
+  EXPECT_EQ(s.kept, 1);  // hairstyle 0; 1 and 2 made again
+  EXPECT_EQ(s.files, 6);
+  EXPECT_EQ(ReadFileBytes(dir / "a/hairstyle_00000.data"), marked);
+  EXPECT_EQ(ReadFileBytes(dir / "a/hairstyle_00001.data"), second);
+  EXPECT_TRUE(fs::exists(dir / "a/hairstyle_00002_mirror.png"));
+  EXPECT_EQ(ReadJson(dir / "a/manifest.json"), whole);
+  // The same folder with other options is refused, not mixed.
+  o.seed = 10;
+  EXPECT_THROW(WriteHairstyleSet(o), InvalidArgument);
+  o.seed = 9;
+  o.strands = 41;
+  EXPECT_THROW(WriteHairstyleSet(o), InvalidArgument);
+}
+
 TEST(HairstyleSet, OneFamilyAndTheErrors) {
   const testing::ScratchFolder dir("hairstyle_set");
   HairstyleSetOptions o = SmallSet(dir / "bob");

@@ -32,6 +32,9 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_flag("--resume", *resume,
                 "Continue from the newest checkpoint in the run folder (with the --lr-d/--lr-g "
                 "given now: lower ones fine-tune)");
+  cmd->add_option("--init-generator", o->init_generator,
+                  "Start the generator from this model file of the same preset (fine-tuning; the "
+                  "critic starts fresh)");
   cmd->add_option("--lr-d", o->lr_d, "Critic learning rate (Adam)")->capture_default_str();
   cmd->add_option("--lr-g", o->lr_g, "Generator learning rate (Adam)")->capture_default_str();
   cmd->add_option("--lambda-gp", o->losses.lambda_gp, "Gradient-penalty weight")

@@ -7,6 +7,7 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/random.h"
+#include "hairgan/net/model_file.h"
 
 namespace hairgan::train {
 
@@ -39,7 +40,8 @@ nlohmann::json TrainOptions::ToJson() const {
           {"adversarial", losses.adversarial},
           {"content_layers", losses.content_layers},
           {"style_layers", losses.style_layers},
-          {"seed", seed}};
+          {"seed", seed},
+          {"init_generator", init_generator}};
 }
 
 namespace {
@@ -75,6 +77,15 @@ Trainer::Trainer(const TrainOptions& options, std::shared_ptr<Distributed> distr
   torch::manual_seed(options_.seed);
   generator_ = net::Generator(preset_);
   discriminator_ = net::Discriminator(preset_);
+  if (!options_.init_generator.empty()) {
+    const net::LoadedGenerator start = net::LoadGenerator(options_.init_generator);
+    if (start.preset.name != preset_.name)
+      throw InvalidArgument(options_.init_generator + " is a '" + start.preset.name +
+                            "' generator; this run trains the '" + preset_.name + "' preset");
+    torch::NoGradGuard no_grad;
+    const auto from = start.generator->named_parameters();
+    for (auto& p : generator_->named_parameters()) p.value().copy_(from[p.key()]);
+  }
   generator_->to(device_);
   discriminator_->to(device_);
   if (distributed_) {

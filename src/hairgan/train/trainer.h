@@ -43,6 +43,10 @@ struct TrainOptions {
   double beta1 = 0.0, beta2 = 0.9;  // Adam betas
   LossOptions losses;
   uint64_t seed = 1;            // module initialisation, batch order, ε
+  // "" = the generator starts from the seeded initialisation; else a generator model file of the
+  // same preset (net/model_file.h) whose weights it starts from (fine-tuning a trained model on
+  // new data; the critic and both optimisers still start fresh). A checkpoint (--resume) wins.
+  std::string init_generator;
   int log_every = 10;           // steps between rows of train_log.csv
   int validate_every = 500;     // steps between validations (0: never)
   int validation_samples = 16;  // val samples used per validation (≤ the split's size)

@@ -183,6 +183,50 @@ TEST(Trainer, KeepsTheBestValidatedGenerator) {
   EXPECT_NEAR(rescored, best, 1e-4);
 }
 
+TEST(Trainer, StartsFromAGivenGeneratorOfTheSamePreset) {
+  const fs::path dir = fs::temp_directory_path() / "hairgan_init_generator_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  TrainOptions o = TinyTestOptions();
+  o.seed = 7;
+  Trainer donor(o);
+  net::SaveGenerator((dir / "start.pt").string(), donor.generator());
+  o.seed = 1;
+  Trainer fresh(o);
+  o.init_generator = (dir / "start.pt").string();
+  Trainer started(o);
+  const auto want = donor.generator()->named_parameters();
+  const auto other = fresh.generator()->named_parameters();
+  int64_t compared = 0;
+  for (const auto& p : started.generator()->named_parameters()) {
+    EXPECT_TRUE(torch::equal(p.value(), want[p.key()])) << p.key();
+    EXPECT_FALSE(torch::equal(p.value(), other[p.key()])) << p.key();
+    ++compared;
+  }
+  EXPECT_EQ(compared, static_cast<int64_t>(want.size()));
+  EXPECT_GT(compared, 10);
+  // The critic is not taken from anywhere: the seeded one.
+  const auto d_fresh = fresh.discriminator()->parameters();
+  const auto d_started = started.discriminator()->parameters();
+  ASSERT_EQ(d_fresh.size(), d_started.size());
+  for (size_t i = 0; i < d_fresh.size(); ++i) EXPECT_TRUE(torch::equal(d_fresh[i], d_started[i]));
+  // Another preset's generator, a missing file: errors naming them.
+  TrainOptions cpu = TinyTestOptions();
+  cpu.preset = "cpu";
+  Trainer cpu_trainer(cpu);
+  net::SaveGenerator((dir / "cpu.pt").string(), cpu_trainer.generator());
+  o.init_generator = (dir / "cpu.pt").string();
+  try {
+    Trainer mismatched(o);
+    ADD_FAILURE() << "a cpu generator was taken for a tiny run";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("cpu.pt"), std::string::npos) << e.what();
+  }
+  o.init_generator = (dir / "missing.pt").string();
+  EXPECT_THROW(Trainer missing(o), IoError);
+  fs::remove_all(dir);
+}
+
 TEST(Trainer, CudaDeviceWorksOrFailsAtOnce) {
   TrainOptions o = TinyTestOptions();
   o.device = "cuda";

@@ -1,7 +1,6 @@
 // `hairgan matte PHOTO -o person.png`: the learned person matte of a photo alone
 // (photo/person_matte.h), for inspection and timing.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -9,6 +8,7 @@
 
 #include "hairgan/cli/commands.h"
 #include "hairgan/core/errors.h"
+#include "hairgan/core/stopwatch.h"
 #include "hairgan/io/png.h"
 #include "hairgan/photo/person_matte.h"
 #include "hairgan/photo/read_photo.h"
@@ -22,22 +22,17 @@ struct MatteArgs {
   int repeats = 1;
 };
 
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void RunMatte(const MatteArgs& args) {
   CheckArgument(args.repeats >= 1 && args.repeats <= 100, "--repeats must be in [1, 100]");
   const Image photo = ReadPhoto(args.photo);
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch stopwatch;
   LoadPersonMatteModel(args.options);
-  const double load = SecondsSince(start);
+  const double load = stopwatch.Lap();
   PersonMatte matte;
   std::vector<double> seconds;
   for (int i = 0; i < args.repeats; ++i) {
-    start = std::chrono::steady_clock::now();
     matte = ComputePersonMatte(args.options, photo);
-    seconds.push_back(SecondsSince(start));
+    seconds.push_back(stopwatch.Lap());
   }
   std::sort(seconds.begin(), seconds.end());
   WritePng(args.output, matte.probability);

@@ -58,7 +58,7 @@ TEST(AlignToBust, RecoversKnownSimilarityAndRotationExactly) {
   EXPECT_LT(a.landmark_rms_px, 0.01);
   EXPECT_FALSE(a.clamped);
   EXPECT_FALSE(a.pose.mirror);
-  // The pose convention is dataset/pose.h's: rotation about the box centre.
+  // The pose convention is core/pose.h's: rotation about the box centre.
   const Eigen::Vector3d centre = ModelBox::Center();
   EXPECT_LT((a.bust_pose * centre - centre).norm(), 1e-12);
   EXPECT_LT((a.rotation - a.pose.RotationMatrix()).norm(), 1e-12);

@@ -8,7 +8,7 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/random.h"
-#include "hairgan/dataset/pose.h"
+#include "hairgan/core/pose.h"
 #include "hairgan/photo/align.h"
 
 namespace hairgan {

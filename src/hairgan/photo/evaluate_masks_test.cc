@@ -225,7 +225,7 @@ TEST(DevelopmentSet, MaskWithinBands) {
   const MaskEvaluationSummary s = SummarizeMaskEvaluations(rows);
   std::printf("mean IoU %.3f, min %.3f over %d photos\n", s.mean_iou, s.min_iou, s.evaluated);
   EXPECT_EQ(s.evaluated, 8);
-  EXPECT_GE(s.mean_iou, 0.68);
+  EXPECT_GE(s.mean_iou, 0.70);
   EXPECT_NE(warnings["grace_hopper"].find("headwear suspected"), std::string::npos)
       << warnings["grace_hopper"];
   EXPECT_NE(warnings["grace_hopper"].find("it is left out and the hair sought beside the face"),

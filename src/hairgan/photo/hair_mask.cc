@@ -221,6 +221,19 @@ class ColourClusters {
   std::vector<Part> parts_;
 };
 
+// The options' lengths (fields ending in _m) are metres on a face whose eyes lie
+// reference_iod_m apart; this is the factor that takes them to the aligned photo's face: its
+// interocular distance in model space (eye centres of landmarks 36–41 and 42–47) over that.
+// Aligned faces take the bust's proportions, so the lengths follow the bust.
+double FaceScale(const HairMaskOptions& options, const std::vector<Vector2d>& aligned_landmarks,
+                 int s) {
+  Vector2d eye_a = Vector2d::Zero(), eye_b = Vector2d::Zero();
+  for (int i = 36; i < 42; ++i) eye_a += aligned_landmarks[i] / 6.0;
+  for (int i = 42; i < 48; ++i) eye_b += aligned_landmarks[i] / 6.0;
+  const double iod_m = (eye_b - eye_a).norm() * ModelBox::Size().x() / s;
+  return iod_m / options.reference_iod_m;
+}
+
 // The hair mask bounded by the person matte (the header comment's method).
 std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image& aligned,
                                     const std::vector<Vector2d>& aligned_landmarks,
@@ -233,7 +246,8 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
   CheckArgument(person.size() == n, "EstimateHairMask: the person matte must be S × S");
   const int w = std::min(options.work_size, s);
   const double k = static_cast<double>(w) / s;
-  const double mpp = ModelBox::Size().x() / w;
+  // Metres of the options' face per work pixel (FaceScale).
+  const double mpp = ModelBox::Size().x() / w / FaceScale(options, aligned_landmarks, s);
   auto px = [&](double metres) { return metres / mpp; };
   auto warn = [&](const std::string& text) {
     if (warnings) warnings->push_back(text);
@@ -533,6 +547,7 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
 }  // namespace
 
 void HairMaskOptions::Check() const {
+  CheckArgument(reference_iod_m > 0, "mask reference_iod_m must be > 0");
   CheckArgument(work_size >= 64 && work_size <= 1024,
                 "mask work_size must be in [64, 1024], got " + std::to_string(work_size));
   CheckArgument(grabcut_iterations >= 1 && grabcut_iterations <= 20,
@@ -587,7 +602,8 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
                           warnings);
   const int w = std::min(options.work_size, s);
   const double k = static_cast<double>(w) / s;  // full → work pixels
-  const double mpp = ModelBox::Size().x() / w;  // metres per work pixel
+  // Metres of the options' face per work pixel (FaceScale).
+  const double mpp = ModelBox::Size().x() / w / FaceScale(options, aligned_landmarks, s);
   auto px = [&](double metres) { return metres / mpp; };
 
   // The image at work size, 8-bit BGR for GrabCut.

@@ -98,6 +98,37 @@ TEST(EstimateHairMask, FindsTheHairCapOfASyntheticPortrait) {
   EXPECT_EQ(crown_in_hair, crown);
 }
 
+// The lengths are relative to the face: doubling every length together with the reference
+// interocular distance leaves the mask as it was; a quarter of the lengths alone (a face seen as
+// four times larger) changes it.
+TEST(EstimateHairMask, LengthsAreRelativeToTheFacesInterocularDistance) {
+  const int s = 256;
+  const std::vector<float> depth = BustDepthMap(TestBust(), s);
+  std::vector<uint8_t> truth;
+  const Image image = SyntheticPortrait(s, depth, &truth);
+  const std::vector<Eigen::Vector2d> landmarks = ProjectBustLandmarks(TestBust(), Pose(), s);
+  auto scaled = [](double f, bool reference) {
+    HairMaskOptions o;
+    for (double* m : {&o.crown_erode_m, &o.hair_band_m, &o.max_hair_reach_m, &o.texture_radius_m,
+                      &o.face_margin_m, &o.forehead_strip_m, &o.skin_reach_m})
+      *m *= f;
+    if (reference) o.reference_iod_m *= f;
+    return o;
+  };
+  const std::vector<uint8_t> base = EstimateHairMask({}, image, landmarks, depth);
+  EXPECT_EQ(EstimateHairMask(scaled(2, true), image, landmarks, depth), base);
+  const std::vector<uint8_t> other = EstimateHairMask(scaled(0.25, false), image, landmarks, depth);
+  size_t differ = 0, hair = 0;
+  for (size_t i = 0; i < base.size(); ++i) {
+    differ += base[i] != other[i];
+    hair += base[i];
+  }
+  EXPECT_GT(differ, hair / 50) << "a quarter of the lengths: " << differ << " of " << hair << " px differ";
+  HairMaskOptions bad;
+  bad.reference_iod_m = 0;
+  EXPECT_THROW(bad.Check(), InvalidArgument);
+}
+
 TEST(EstimateHairMask, RejectsInconsistentInputs) {
   const int s = 128;
   const std::vector<float> depth = BustDepthMap(TestBust(), s);

@@ -43,6 +43,21 @@ if(HAIRGAN_BUILD_TESTS)
                    ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME style.ClangFormat
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_format.sh ${CMAKE_CURRENT_SOURCE_DIR})
+  # The reduced configurations and the fuzzers under sanitizers, each in a scratch build of this
+  # source tree with one compile job (they run beside the other tests): from the full build only.
+  if(HAIRGAN_WITH_TORCH AND HAIRGAN_WITH_VISION)
+    add_test(NAME ci.BuildWithoutTorchAndVision
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_build_config.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR} off off)
+    add_test(NAME ci.BuildTrainingOnly
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_build_config.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR} on off)
+    add_test(NAME ci.FuzzStrandReaders
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_fuzz_asan.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR} 30)
+    set_tests_properties(ci.BuildWithoutTorchAndVision ci.BuildTrainingOnly ci.FuzzStrandReaders
+                         PROPERTIES TIMEOUT 1200 ENVIRONMENT HAIRGAN_CHECK_JOBS=1)
+  endif()
 endif()
 
 set(HAIRGAN_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -59,13 +74,12 @@ function(hairgan_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Layers, bottom to top (DESIGN.md §8). Dependencies point downwards only.
 # Layers, bottom to top (docs/DESIGN.md §8); each builds when its folder has a CMakeLists.txt.
 # "vision" layers need OpenCV / dlib / OpenVDB; "torch" layers need libtorch. The rest need only
 # Eigen, libpng and header-only libraries, so the training-only build keeps them.
 set(HAIRGAN_LAYERS core io bust hairgen render viewer orient dataset eval net train photo synth pipeline)
 set(HAIRGAN_VISION_LAYERS orient photo pipeline)
-set(HAIRGAN_TORCH_LAYERS net train)
+set(HAIRGAN_TORCH_LAYERS net train pipeline)  # pipeline runs the generator (net)
 foreach(layer ${HAIRGAN_LAYERS})
   if(NOT EXISTS ${HAIRGAN_SRC}/hairgan/${layer}/CMakeLists.txt)
     continue()

@@ -20,6 +20,8 @@ packages=(
   python3-skimage python3-numpy
   # tests/check_format.sh (ctest style.ClangFormat) checks the C++ against .clang-format
   clang-format
+  # tests/check_fuzz_asan.sh (ctest ci.FuzzStrandReaders): clang, its sanitizer and libFuzzer runtimes
+  clang libclang-rt-14-dev
   # Blender 3.4: tests/blender_import.sh runs scripts/blender_import_hair.py in it (~360 MB)
   blender
   # the development set of real portraits (tests/data/hair_masks/README.md)

@@ -36,9 +36,10 @@ void AddHairstylesCommand(CLI::App& app) {
       ->default_val(256);
   cmd->callback([options]() {
     const HairstyleSetSummary s = WriteHairstyleSet(*options);
-    std::printf("wrote %lld hairstyles (%lld strand files; %lld kept from an interrupted run) and %s\n",
-                static_cast<long long>(s.hairstyles), static_cast<long long>(s.files),
-                static_cast<long long>(s.kept), s.manifest.c_str());
+    std::printf(
+        "wrote %lld hairstyles (%lld strand files; %lld kept from an interrupted run) and %s\n",
+        static_cast<long long>(s.hairstyles), static_cast<long long>(s.files),
+        static_cast<long long>(s.kept), s.manifest.c_str());
   });
 }
 

@@ -69,9 +69,9 @@ nlohmann::json SetHeader(const HairstyleSetOptions& options) {
   return header;
 }
 
-// The folder's resume record (kHairstyleResumeFile): written before the first hairstyle, it says which
-// options the files already there were made with. Returns whether files of an interrupted run with
-// the same options may be kept; throws InvalidArgument when the folder holds a set made with
+// The folder's resume record (kHairstyleResumeFile): written before the first hairstyle, it says
+// which options the files already there were made with. Returns whether files of an interrupted run
+// with the same options may be kept; throws InvalidArgument when the folder holds a set made with
 // other options.
 bool PrepareResume(const HairstyleSetOptions& options, const nlohmann::json& header) {
   const std::string record = options.output + "/" + kHairstyleResumeFile;
@@ -79,8 +79,8 @@ bool PrepareResume(const HairstyleSetOptions& options, const nlohmann::json& hea
     const std::vector<uint8_t> bytes = ReadFileBytes(record);
     const nlohmann::json old = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
     if (old == header) return true;
-    throw InvalidArgument(options.output + " holds hairstyles made with other options (" +
-                          record + ": " + old.dump() + "); write to another folder or delete it");
+    throw InvalidArgument(options.output + " holds hairstyles made with other options (" + record +
+                          ": " + old.dump() + "); write to another folder or delete it");
   }
   AtomicWrite(record, [&](std::ostream& out) { out << header.dump(2) << "\n"; });
   return false;

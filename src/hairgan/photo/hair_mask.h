@@ -69,10 +69,10 @@ namespace hairgan {
 // bust whose eyes are 62 mm apart, on which the lengths were tuned.
 struct HairMaskOptions {
   double reference_iod_m = 0.082;  // m, > 0
-  int work_size = 256;           // GrabCut resolution, pixels (64 .. 1024)
-  int grabcut_iterations = 4;    // 1 .. 20
-  double face_shrink = 0.06;     // face hull shrunk by this fraction of its size, [0, 0.5]
-  double brow_drop = 0.2;        // brows moved this fraction towards the eyes, [0, 1]
+  int work_size = 256;             // GrabCut resolution, pixels (64 .. 1024)
+  int grabcut_iterations = 4;      // 1 .. 20
+  double face_shrink = 0.06;       // face hull shrunk by this fraction of its size, [0, 0.5]
+  double brow_drop = 0.2;          // brows moved this fraction towards the eyes, [0, 1]
   double crown_fraction = 0.55;  // definite hair above brows + this × (head top − brows), (0, 1)
   double crown_erode_m = 0.01;   // m, ≥ 0
   double hair_band_m = 0.04;     // m, probable hair beyond the head silhouette, ≥ 0

@@ -7,8 +7,8 @@
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
-#include "hairgan/core/random.h"
 #include "hairgan/core/pose.h"
+#include "hairgan/core/random.h"
 #include "hairgan/photo/align.h"
 
 namespace hairgan {
@@ -123,7 +123,8 @@ TEST(EstimateHairMask, LengthsAreRelativeToTheFacesInterocularDistance) {
     differ += base[i] != other[i];
     hair += base[i];
   }
-  EXPECT_GT(differ, hair / 50) << "a quarter of the lengths: " << differ << " of " << hair << " px differ";
+  EXPECT_GT(differ, hair / 50) << "a quarter of the lengths: " << differ << " of " << hair
+                               << " px differ";
   HairMaskOptions bad;
   bad.reference_iod_m = 0;
   EXPECT_THROW(bad.Check(), InvalidArgument);

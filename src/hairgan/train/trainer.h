@@ -42,7 +42,7 @@ struct TrainOptions {
   double lr_d = 3e-4, lr_g = 1e-4;  // Adam learning rates of D and G
   double beta1 = 0.0, beta2 = 0.9;  // Adam betas
   LossOptions losses;
-  uint64_t seed = 1;            // module initialisation, batch order, ε
+  uint64_t seed = 1;  // module initialisation, batch order, ε
   // "" = the generator starts from the seeded initialisation; else a generator model file of the
   // same preset (net/model_file.h) whose weights it starts from (fine-tuning a trained model on
   // new data; the critic and both optimisers still start fresh). A checkpoint (--resume) wins.

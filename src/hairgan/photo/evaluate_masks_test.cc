@@ -234,6 +234,29 @@ TEST(DevelopmentSet, MaskWithinBands) {
   EXPECT_EQ(warnings["astronaut"], "");
 }
 
+// Hair below the chin is kept only when it continues the hair above it in colour: the long black
+// hair of facereg beside her neck (ΔE 2.6 from the hair above the chin) is kept at the default ΔE
+// (the same mask as with the check off), and with a ΔE of 0 (all of it dropped) the recall falls.
+TEST(DevelopmentSet, LongHairBelowTheChinKeptWhenItContinuesTheHair) {
+  const std::string reference_path = kMasks + "/facereg.json";
+  const ReferenceMask reference = ReadReferenceMask(reference_path);
+  ASSERT_TRUE(fs::exists(reference.path)) << reference.path << ": bash scripts/setup.sh";
+  const Bust bust = Bust::Procedural();
+  auto evaluate = [&](double delta_e) {
+    EvaluateMasksOptions options;
+    options.photo.preset = "cpu";
+    options.photo.mask.long_hair_delta_e = delta_e;
+    const MaskEvaluation e = EvaluateMask(options, reference.path, reference_path, bust);
+    EXPECT_TRUE(e.evaluated) << e.error;
+    return e.metrics;
+  };
+  const auto standard = evaluate(HairMaskOptions().long_hair_delta_e), off = evaluate(1e9),
+             none_below = evaluate(0);
+  EXPECT_NEAR(standard.iou, off.iou, 1e-9);
+  EXPECT_LT(none_below.recall, standard.recall - 0.02)
+      << "recall " << none_below.recall << " vs " << standard.recall;
+}
+
 // Small faces: facereg.jpg (200 × 200, a collage whose largest face dlib boxes at 63 px only on
 // the photo doubled) is found and its landmarks lie in its box; the astronaut shrunk until her
 // face is under 40 px is refused with the sizes; a face above the detector's own 80 px is found

@@ -491,6 +491,21 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
     }
   }
 
+  // Hair below the chin (long hair beside the neck) must continue the hair above it: when its
+  // mean colour is farther than long_hair_delta_e from that of the hair above the chin, it is
+  // clothes grown from a seed beside the jaw (a dark uniform under short hair), and is dropped.
+  {
+    const cv::Mat below = hair & (height <= h_chin);
+    const cv::Mat above = hair & (height > h_chin);
+    if (cv::countNonZero(below) > 0 && cv::countNonZero(above) > 0) {
+      const cv::Scalar lo = cv::mean(lab, below), hi = cv::mean(lab, above);
+      const double delta =
+          std::sqrt((lo[0] - hi[0]) * (lo[0] - hi[0]) + (lo[1] - hi[1]) * (lo[1] - hi[1]) +
+                    (lo[2] - hi[2]) * (lo[2] - hi[2]));
+      if (delta > options.long_hair_delta_e) hair.setTo(0, below);
+    }
+  }
+
   // Doubts.
   {
     int edge = 0;
@@ -569,6 +584,7 @@ void HairMaskOptions::Check() const {
   CheckArgument(neck_fraction >= 0 && neck_fraction <= 1, "mask neck_fraction must be in [0, 1]");
   CheckArgument(crown_half_width > 0 && crown_half_width <= 2,
                 "mask crown_half_width must be in (0, 2]");
+  CheckArgument(long_hair_delta_e >= 0, "mask long_hair_delta_e must be ≥ 0");
   CheckArgument(long_hair_below_chin >= 0 && long_hair_across >= 0,
                 "mask long_hair_below_chin, long_hair_across must be ≥ 0");
   CheckArgument(cap_distance > 0 && lock_band > 0 && lock_above_brows >= 0 && lock_across >= 0 &&

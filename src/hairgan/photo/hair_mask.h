@@ -101,6 +101,9 @@ struct HairMaskOptions {
   // than long_hair_across × the face width from its centre line, is probable hair (beside the
   // neck), ≥ 0.
   double long_hair_below_chin = 0.5, long_hair_across = 0.5;
+  // The hair found below the chin is dropped when its mean colour is farther than this (ΔE, CIE76)
+  // from the hair's above the chin (clothes, not long hair), ≥ 0.
+  double long_hair_delta_e = 25.0;
   // Headwear (the headwear warning): the cap is the hair above the brows within cap_distance
   // (Mahalanobis) of the crown's colour clusters; the hair beside the face is sought within
   // lock_band × the face width outside its outline, from the chin to lock_above_brows × the face

@@ -1,7 +1,8 @@
 // NumPy .npy files (format version 1.0/2.0), C order, little endian (DESIGN.md §3).
 //
 // Written files load with plain `numpy.load(path)`; no project code is needed on the Python side.
-// Supported dtypes: float32 ('<f4'), int8 ('|i1'), uint8 ('|u1').
+// Supported dtypes: float32 ('<f4'), int8 ('|i1'), uint8 ('|u1'). Orientation volumes as .npy:
+// io/volume_npy.h; the network input X: io/maps_io.h.
 #pragma once
 
 #include <cstdint>
@@ -36,10 +37,5 @@ void WriteNpy(const std::string& path, const std::vector<int64_t>& shape, const 
 NpyArray ReadNpy(const std::string& path);
 // Same on bytes already in memory; `name` is used in error messages.
 NpyArray ParseNpy(const std::vector<uint8_t>& bytes, const std::string& name);
-
-// Volume <-> .npy with shape [C, D, H, W]. `int8` stores round(v · 127) clamped to [−127, 127].
-void WriteVolumeNpy(const std::string& path, const Volume& volume, bool int8 = false);
-// Reads a float32 or int8 (÷ 127) array of 4 dimensions into a Volume.
-Volume ReadVolumeNpy(const std::string& path);
 
 }  // namespace hairgan

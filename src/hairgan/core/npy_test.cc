@@ -50,23 +50,6 @@ TEST(Npy, RoundTripEveryType) {
   std::remove(path.c_str());
 }
 
-TEST(Npy, VolumeInt8Quantisation) {
-  const std::string path = TempPath("vol.npy");
-  Volume v(3, 2, 4, 4);
-  v.at(0, 1, 2, 3) = 1.0f;
-  v.at(1, 1, 2, 3) = -0.5f;
-  v.at(2, 0, 0, 0) = 0.7071f;
-  WriteVolumeNpy(path, v, /*int8=*/true);
-  const Volume r = ReadVolumeNpy(path);
-  EXPECT_EQ(r.depth, 2);
-  EXPECT_EQ(r.height, 4);
-  EXPECT_FLOAT_EQ(r.at(0, 1, 2, 3), 1.0f);
-  EXPECT_NEAR(r.at(1, 1, 2, 3), -0.5f, 0.5f / 127);
-  EXPECT_NEAR(r.at(2, 0, 0, 0), 0.7071f, 0.5f / 127);
-  EXPECT_EQ(r.at(0, 0, 0, 0), 0.0f);
-  std::remove(path.c_str());
-}
-
 TEST(Npy, MalformedFilesAreRefusedWithFileAndOffset) {
   const std::string path = TempPath("bad.npy");
   auto write_bytes = [&](const std::string& s) { std::ofstream(path, std::ios::binary) << s; };

@@ -12,6 +12,7 @@
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/npy.h"
 #include "hairgan/io/maps_io.h"
+#include "hairgan/io/volume_npy.h"
 
 namespace hairgan {
 

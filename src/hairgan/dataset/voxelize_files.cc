@@ -5,11 +5,11 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/model_space.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/core/stopwatch.h"
 #include "hairgan/dataset/volume_preview.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
+#include "hairgan/io/volume_npy.h"
 #if HAIRGAN_HAS_VDB
 #include "hairgan/io/volume_vdb.h"
 #endif

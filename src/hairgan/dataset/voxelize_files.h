@@ -1,5 +1,5 @@
 // `hairgan voxelize` as one call: a strand file → its orientation volume Y (voxelize.h) written as
-// .npy (core/npy.h WriteVolumeNpy: float32, or int8 = round(127 v)), optionally .vdb (io/
+// .npy (io/volume_npy.h WriteVolumeNpy: float32, or int8 = round(127 v)), optionally .vdb (io/
 // volume_vdb.h, in builds with OpenVDB) and three middle-slice previews (volume_preview.h):
 // PREFIX_depth.png (depth slice D/2), PREFIX_column.png (column W/2), PREFIX_row.png (row H/3),
 // RGB = (v + 1)/2, black outside hair, scaled to about 512 pixels high.

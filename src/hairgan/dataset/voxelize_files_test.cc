@@ -11,6 +11,7 @@
 #include "hairgan/dataset/test_hair.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
+#include "hairgan/io/volume_npy.h"
 
 namespace hairgan {
 namespace {

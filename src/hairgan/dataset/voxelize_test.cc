@@ -12,8 +12,8 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/dataset/test_hair.h"
+#include "hairgan/io/volume_npy.h"
 
 namespace hairgan {
 namespace {

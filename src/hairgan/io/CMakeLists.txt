@@ -7,12 +7,13 @@ add_library(hairgan_io
   strand_export.cc
   strand_io.cc
   usc_data.cc
+  volume_npy.cc
 )
 target_include_directories(hairgan_io PUBLIC ${HAIRGAN_SRC})
 target_link_libraries(hairgan_io PUBLIC hairgan_core PRIVATE PNG::PNG)
 
 hairgan_add_test(hairgan_io_test
-  SOURCES maps_io_test.cc png_test.cc strand_io_test.cc strand_fuzz_test.cc
+  SOURCES maps_io_test.cc png_test.cc strand_io_test.cc strand_fuzz_test.cc volume_npy_test.cc
   LIBS hairgan_io)
 
 # OpenVDB orientation volumes (.vdb), with the vision libraries only (the training-only build

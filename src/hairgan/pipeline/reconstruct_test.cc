@@ -9,7 +9,6 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/core/threads.h"
 #include "hairgan/dataset/pairs.h"
 #include "hairgan/eval/volume_metrics.h"
@@ -17,6 +16,7 @@
 #include "hairgan/hairgen/hairstyle_params.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
+#include "hairgan/io/volume_npy.h"
 #include "hairgan/pipeline/reconstruction_output.h"
 #include "hairgan/render/render.h"
 #include "hairgan/train/loader.h"

@@ -5,10 +5,10 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/io/maps_io.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
+#include "hairgan/io/volume_npy.h"
 #include "hairgan/render/views.h"
 #include "hairgan/synth/rough_shape.h"
 

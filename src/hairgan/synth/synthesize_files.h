@@ -1,7 +1,7 @@
 // `hairgan synthesize` as one call: an orientation volume file (and optionally the image maps of
 // a folder) → strands on a bust, written into a folder with the rough shape and previews.
 //
-//   VOLUME.npy [3, D, H, W] (core/npy.h ReadVolumeNpy: float32 or int8 ÷ 127)
+//   VOLUME.npy [3, D, H, W] (io/volume_npy.h ReadVolumeNpy: float32 or int8 ÷ 127)
 //   + MAPS/Ori.png, Conf.png (optional; io/maps_io.h ReadOrientationPngs: warp + deformation)
 //   ──SynthesizeHair (synthesize.h)──► strands (model space, metres, y up, root first)
 //   ──► OUT/hair.<ext> per strand format, OUT/rough_shape.obj (optional),

@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include "hairgan/core/errors.h"
-#include "hairgan/core/npy.h"
 #include "hairgan/core/scratch_folder.h"
 #include "hairgan/io/png.h"
 #include "hairgan/io/strand_io.h"
+#include "hairgan/io/volume_npy.h"
 #include "hairgan/synth/synth_test_util.h"
 
 namespace hairgan {

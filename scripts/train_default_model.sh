@@ -17,7 +17,10 @@
 #               at the full rates the v1 run's validation IoU wandered 0.59–0.71 and rose to 0.76
 #               within 500 fine-tuning steps). Rerun past that step and it resumes at the lower rates.
 # Environment: HAIRGAN (binary, default build/hairgan), HAIRGAN_DEVICE (cpu or cuda),
-#   HAIRGAN_COUNT (hairstyles, default 500), HAIRGAN_STAGE (data: stop after the data; all: default).
+#   HAIRGAN_COUNT (hairstyles, default 500), HAIRGAN_STAGE (data: stop after the data; all: default),
+#   HAIRGAN_SHARDS (which of the 8 shards to make, default "1 2 3 4 5 6 7 8"; fewer give a partial
+#   dataset over every hairstyle, e.g. "1" = 1,500 pairs, each hairstyle and its mirror in 3 poses),
+#   HAIRGAN_INIT (a generator model file to fine-tune instead of training from scratch).
 # About 1 s per pair (3.3 h for the data) and 1.3 s per step (batch 4) on a 2-core CPU; a GPU trains
 # with HAIRGAN_DEVICE=cuda. Run it at low priority when sharing the machine: nice -n 19 bash ...
 set -euo pipefail
@@ -38,20 +41,25 @@ if [ ! -f "$work/hairstyles/manifest.json" ]; then
   "$hg" hairstyles --count "$count" --seed 2027 -o "$work/hairstyles"
 fi
 
-if [ ! -f "$work/pairs/manifest.json" ]; then
-  for i in $(seq 1 "$shards"); do
-    "$hg" dataset --hairstyles "$work/hairstyles" --preset cpu --poses 12 --seed 2027 -o "$work/pairs" \
-      --quadrature --mask-fill 4 --min-iterations 1 --max-iterations 1 \
-      --shard "$i/$shards" --previews 24
-  done
-  "$hg" dataset merge "$work/pairs"
-fi
+selected="${HAIRGAN_SHARDS:-$(seq -s ' ' 1 "$shards")}"
+partial=()
+[ "$(wc -w <<<"$selected")" -lt "$shards" ] && partial=(--partial)
+for i in $selected; do
+  "$hg" dataset --hairstyles "$work/hairstyles" --preset cpu --poses 12 --seed 2027 -o "$work/pairs" \
+    --quadrature --mask-fill 4 --min-iterations 1 --max-iterations 1 \
+    --shard "$i/$shards" --previews 24  # complete samples are skipped
+done
+"$hg" dataset merge "$work/pairs" "${partial[@]}"
 [ "$stage" = data ] && { echo "train_default_model: data ready in $work/pairs"; exit 0; }
 
 train() {  # train ITERATIONS [extra options]
   local until="$1"; shift
   local resume=()
-  [ -d "$work/run/checkpoints" ] && [ -n "$(ls -A "$work/run/checkpoints" 2>/dev/null)" ] && resume=(--resume)
+  if [ -d "$work/run/checkpoints" ] && [ -n "$(ls -A "$work/run/checkpoints" 2>/dev/null)" ]; then
+    resume=(--resume)
+  elif [ -n "${HAIRGAN_INIT:-}" ]; then
+    resume=(--init-generator "$HAIRGAN_INIT")
+  fi
   "$hg" train --data "$work/pairs" --preset cpu -o "$work/run" --iterations "$until" \
     --device "$device" --validate-every 250 --validation-samples 48 --checkpoint-every 250 \
     "${resume[@]}" "$@"

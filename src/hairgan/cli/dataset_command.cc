@@ -80,8 +80,12 @@ void AddDatasetCommand(CLI::App& app) {
   CLI::App* merge = cmd->add_subcommand(
       "merge", "Join the shard manifests of a dataset folder into manifest.json");
   merge->add_option("DATA", *merge_dir, "Dataset folder")->required();
-  merge->callback([merge_dir]() {
-    const DatasetManifest m = MergeShardManifests(*merge_dir);
+  auto partial = std::make_shared<bool>(false);
+  merge->add_flag("--partial", *partial,
+                  "Merge the shards made so far when some are missing (a smaller dataset over "
+                  "every hairstyle; merge again when all are there)");
+  merge->callback([merge_dir, partial]() {
+    const DatasetManifest m = MergeShardManifests(*merge_dir, *partial);
     std::printf("merged %zu samples into %s/manifest.json\n", m.samples.size(), merge_dir->c_str());
   });
 

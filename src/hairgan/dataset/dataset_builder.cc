@@ -141,7 +141,7 @@ DatasetSummary BuildDataset(const DatasetOptions& options) {
   return summary;
 }
 
-DatasetManifest MergeShardManifests(const std::string& dir) {
+DatasetManifest MergeShardManifests(const std::string& dir, bool partial) {
   std::vector<DatasetManifest> shards;
   std::error_code ec;
   std::vector<fs::path> paths;
@@ -155,10 +155,11 @@ DatasetManifest MergeShardManifests(const std::string& dir) {
   std::sort(paths.begin(), paths.end());
   CheckArgument(!paths.empty(), dir + ": no shard manifests (manifest.shard-*.json) to merge");
   for (const fs::path& p : paths) shards.push_back(ReadManifestFile(p.string()));
-  CheckArgument(static_cast<int>(shards.size()) == shards.front().shard_count,
+  CheckArgument(partial || static_cast<int>(shards.size()) == shards.front().shard_count,
                 dir + ": found " + std::to_string(shards.size()) +
                     " shard manifests but the shards say " +
-                    std::to_string(shards.front().shard_count));
+                    std::to_string(shards.front().shard_count) +
+                    " (make the missing ones, or merge with --partial)");
   const DatasetManifest merged = MergeManifests(shards);
   WriteManifest(dir, merged);
   return merged;

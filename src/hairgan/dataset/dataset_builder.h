@@ -48,7 +48,10 @@ struct DatasetSummary {
 DatasetSummary BuildDataset(const DatasetOptions& options);
 
 // `hairgan dataset merge`: joins the shard manifests found in `dataset_dir` into manifest.json and
-// returns it. Throws InvalidArgument when there are none, or when shards disagree.
-DatasetManifest MergeShardManifests(const std::string& dataset_dir);
+// returns it. Throws InvalidArgument when there are none, when shards disagree, or, unless
+// `partial`, when some of the shards their names count are missing (`partial`: a dataset of the
+// shards made so far, whose samples cover every hairstyle and split, since shard i holds the
+// samples k ≡ i mod n; merging again once all are there gives the whole one).
+DatasetManifest MergeShardManifests(const std::string& dataset_dir, bool partial = false);
 
 }  // namespace hairgan

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hairgan/bust/bust.h"
+#include "hairgan/core/errors.h"
 #include "hairgan/core/file_util.h"
 #include "hairgan/core/random.h"
 #include "hairgan/dataset/dataset_builder.h"
@@ -242,10 +243,17 @@ TEST(DatasetBuilder, ShardsAndResumeGiveTheSamplesOfOneRun) {
   EXPECT_GT(whole.bytes, 8 * (4 * 128 * 128 + 3 * 12 * 16 * 16));
   o.output_dir = (root / "sharded").string();
   o.shard_count = 3;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 2; ++i) {
     o.shard_index = i;
     BuildDataset(o);
   }
+  // Two of three shards: refused, unless a partial dataset is asked for (samples k % 3 ≠ 2).
+  EXPECT_THROW(MergeShardManifests((root / "sharded").string()), InvalidArgument);
+  const DatasetManifest part = MergeShardManifests((root / "sharded").string(), true);
+  ASSERT_EQ(part.samples.size(), 6u);
+  EXPECT_EQ(ReadManifest((root / "sharded").string()).samples.size(), 6u);
+  o.shard_index = 2;
+  BuildDataset(o);
   const DatasetManifest merged = MergeShardManifests((root / "sharded").string());
   const DatasetManifest one = ReadManifest((root / "one").string());
   ASSERT_EQ(merged.samples.size(), 8u);

@@ -223,15 +223,16 @@ class ColourClusters {
 
 // The options' lengths (fields ending in _m) are metres on a face whose eyes lie
 // reference_iod_m apart; this is the factor that takes them to the aligned photo's face: its
-// interocular distance in model space (eye centres of landmarks 36–41 and 42–47) over that.
-// Aligned faces take the bust's proportions, so the lengths follow the bust.
+// interocular distance in model space (eye centres of landmarks 36–41 and 42–47) over that, and
+// at least 1 (a smaller face, such as a render of a bust whose eyes are closer, keeps the tuned
+// lengths). Aligned faces take the bust's proportions, so the lengths follow the bust.
 double FaceScale(const HairMaskOptions& options, const std::vector<Vector2d>& aligned_landmarks,
                  int s) {
   Vector2d eye_a = Vector2d::Zero(), eye_b = Vector2d::Zero();
   for (int i = 36; i < 42; ++i) eye_a += aligned_landmarks[i] / 6.0;
   for (int i = 42; i < 48; ++i) eye_b += aligned_landmarks[i] / 6.0;
   const double iod_m = (eye_b - eye_a).norm() * ModelBox::Size().x() / s;
-  return iod_m / options.reference_iod_m;
+  return std::max(1.0, iod_m / options.reference_iod_m);
 }
 
 // The hair mask bounded by the person matte (the header comment's method).

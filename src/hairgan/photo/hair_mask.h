@@ -63,10 +63,11 @@
 namespace hairgan {
 
 // Lengths (the fields ending in _m) are metres on a face whose eyes lie reference_iod_m apart in
-// model space; on a photo they scale with its aligned interocular distance (eye centres), which
-// measures the size of its head in model space, so they follow the person and the bust the photo
-// was aligned onto. 0.082 m is the median of the development photos (67–90 mm) aligned onto the
-// bust whose eyes are 62 mm apart, on which the lengths were tuned.
+// model space; on a photo whose aligned eyes (eye centres) lie farther apart they grow in
+// proportion, since that distance measures the size of its head in model space, so they follow
+// the person and the bust the photo was aligned onto; on a closer-eyed face they stay as tuned
+// (a render of the bust whose eyes are 62 mm apart). 0.082 m is the median of the development
+// photos (67–90 mm) aligned onto that bust, on which the lengths were tuned.
 struct HairMaskOptions {
   double reference_iod_m = 0.082;  // m, > 0
   int work_size = 256;             // GrabCut resolution, pixels (64 .. 1024)

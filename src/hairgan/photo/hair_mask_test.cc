@@ -99,8 +99,9 @@ TEST(EstimateHairMask, FindsTheHairCapOfASyntheticPortrait) {
 }
 
 // The lengths are relative to the face: doubling every length together with the reference
-// interocular distance leaves the mask as it was; a quarter of the lengths alone (a face seen as
-// four times larger) changes it.
+// interocular distance leaves the mask as it was; a twentieth of the lengths alone changes it. The
+// references are below the bust's 62 mm, so that both faces count as larger than the reference (a
+// smaller face keeps the lengths as given).
 TEST(EstimateHairMask, LengthsAreRelativeToTheFacesInterocularDistance) {
   const int s = 256;
   const std::vector<float> depth = BustDepthMap(TestBust(), s);
@@ -112,18 +113,18 @@ TEST(EstimateHairMask, LengthsAreRelativeToTheFacesInterocularDistance) {
     for (double* m : {&o.crown_erode_m, &o.hair_band_m, &o.max_hair_reach_m, &o.texture_radius_m,
                       &o.face_margin_m, &o.forehead_strip_m, &o.skin_reach_m})
       *m *= f;
-    if (reference) o.reference_iod_m *= f;
+    o.reference_iod_m = reference ? 0.025 * f : 0.025;
     return o;
   };
-  const std::vector<uint8_t> base = EstimateHairMask({}, image, landmarks, depth);
+  const std::vector<uint8_t> base = EstimateHairMask(scaled(1, true), image, landmarks, depth);
   EXPECT_EQ(EstimateHairMask(scaled(2, true), image, landmarks, depth), base);
-  const std::vector<uint8_t> other = EstimateHairMask(scaled(0.25, false), image, landmarks, depth);
+  const std::vector<uint8_t> other = EstimateHairMask(scaled(0.05, false), image, landmarks, depth);
   size_t differ = 0, hair = 0;
   for (size_t i = 0; i < base.size(); ++i) {
     differ += base[i] != other[i];
     hair += base[i];
   }
-  EXPECT_GT(differ, hair / 50) << "a quarter of the lengths: " << differ << " of " << hair
+  EXPECT_GT(differ, hair / 50) << "a twentieth of the lengths: " << differ << " of " << hair
                                << " px differ";
   HairMaskOptions bad;
   bad.reference_iod_m = 0;

@@ -1,8 +1,10 @@
 // Whole-file reads and atomic writes.
 //
-// Every writer in hairgan goes through AtomicWrite: the content is written to a temporary file in
+// hairgan's file writers go through AtomicWrite: the content is written to a temporary file in
 // the destination's folder and renamed into place only when complete, so a failed or interrupted
-// write never leaves a half-written file under the final name.
+// write never leaves a half-written file under the final name. Two write their own way: .vdb files
+// (io/volume_vdb.cc: OpenVDB writes a temporary file, renamed the same way) and the training logs
+// (appended a row at a time, and cut back to the checkpoint's step on resume).
 #pragma once
 
 #include <cstdint>

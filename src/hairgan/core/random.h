@@ -2,7 +2,7 @@
 //
 // Unlike std:: distributions, its output is the same on every platform and standard library, so
 // "same bytes for the same seed" holds everywhere. Not thread-safe: one Rng per thread or task;
-// derive independent streams with Rng(seed).Fork(k) or Rng::ForTask(seed, k).
+// derive independent streams with Rng::ForTask(seed, k).
 #pragma once
 
 #include <Eigen/Core>
@@ -26,8 +26,8 @@ class Rng {
   bool Bernoulli(double p);
   Eigen::Vector3d UnitVector();  // uniform on the sphere
 
-  // The full generator state (for checkpoints): 4 state words, the cached Normal spare and its
-  // flag.
+  // The full generator state, to save and restore a stream exactly: 4 state words, the cached
+  // Normal spare and its flag.
   std::array<uint64_t, 6> State() const;
   void SetState(const std::array<uint64_t, 6>& state);
 

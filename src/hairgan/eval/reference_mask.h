@@ -11,8 +11,8 @@
 // least one `hair` polygon and inside no `not_hair` polygon. "Inside" is the even-odd rule, so a
 // self-overlapping polygon has holes where it overlaps itself; edges are closed implicitly (last
 // point back to the first). "description", "package", "path" and "licence" are for people (and
-// for scripts/devset.sh, which copies the photos from "path"); only photo, width, height, hair and
-// not_hair are required.
+// for scripts/devset.sh, which copies the photos from "path"); photo, width, height and hair are
+// required, not_hair may be left out (no hole).
 //
 // Masks are width·height bytes, index [v·width + u], row 0 at the top, 1 = hair.
 #pragma once

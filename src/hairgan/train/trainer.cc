@@ -46,14 +46,21 @@ nlohmann::json TrainOptions::ToJson() const {
 
 namespace {
 
-torch::Device ChooseDevice(const std::string& device) {
+// The training device. With CUDA, process `local_rank` of a machine (LOCAL_RANK, one process per
+// GPU) takes GPU local_rank, so several processes on one machine do not share GPU 0.
+torch::Device ChooseDevice(const std::string& device, int local_rank) {
   if (device == "cuda") {
     if (!torch::cuda::is_available()) {
       throw InvalidArgument(
           "--device cuda: no CUDA device is available (this libtorch was built without CUDA or "
           "sees no GPU); use --device cpu");
     }
-    return torch::Device(torch::kCUDA);
+    const int gpus = static_cast<int>(torch::cuda::device_count());
+    if (local_rank < 0 || local_rank >= gpus) {
+      throw InvalidArgument("--device cuda: LOCAL_RANK " + std::to_string(local_rank) +
+                            " but this machine has " + std::to_string(gpus) + " CUDA device(s)");
+    }
+    return torch::Device(torch::kCUDA, static_cast<c10::DeviceIndex>(local_rank));
   }
   return torch::Device(torch::kCPU);
 }
@@ -71,7 +78,7 @@ torch::Tensor Epsilon(uint64_t seed, int64_t step, int batch, int rank) {
 Trainer::Trainer(const TrainOptions& options, std::shared_ptr<Distributed> distributed)
     : options_(options),
       preset_(GetPreset(options.preset)),
-      device_(ChooseDevice(options.device)),
+      device_(ChooseDevice(options.device, distributed ? distributed->local_rank() : 0)),
       distributed_(std::move(distributed)) {
   options_.Check();
   torch::manual_seed(options_.seed);

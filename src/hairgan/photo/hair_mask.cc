@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <utility>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
@@ -221,6 +222,14 @@ class ColourClusters {
   std::vector<Part> parts_;
 };
 
+// The centres of the two eyes (landmarks 36–41 and 42–47), in the landmarks' pixels.
+std::pair<Vector2d, Vector2d> EyeCentres(const std::vector<Vector2d>& l) {
+  Vector2d eye_a = Vector2d::Zero(), eye_b = Vector2d::Zero();
+  for (int i = 36; i < 42; ++i) eye_a += l[i] / 6.0;
+  for (int i = 42; i < 48; ++i) eye_b += l[i] / 6.0;
+  return {eye_a, eye_b};
+}
+
 // The options' lengths (fields ending in _m) are metres on a face whose eyes lie
 // reference_iod_m apart; this is the factor that takes them to the aligned photo's face: its
 // interocular distance in model space (eye centres of landmarks 36–41 and 42–47) over that, and
@@ -228,9 +237,7 @@ class ColourClusters {
 // lengths). Aligned faces take the bust's proportions, so the lengths follow the bust.
 double FaceScale(const HairMaskOptions& options, const std::vector<Vector2d>& aligned_landmarks,
                  int s) {
-  Vector2d eye_a = Vector2d::Zero(), eye_b = Vector2d::Zero();
-  for (int i = 36; i < 42; ++i) eye_a += aligned_landmarks[i] / 6.0;
-  for (int i = 42; i < 48; ++i) eye_b += aligned_landmarks[i] / 6.0;
+  const auto [eye_a, eye_b] = EyeCentres(aligned_landmarks);
   const double iod_m = (eye_b - eye_a).norm() * ModelBox::Size().x() / s;
   return std::max(1.0, iod_m / options.reference_iod_m);
 }
@@ -277,9 +284,7 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
   // Landmarks, eye line, "up", heights and offsets across the face (metres).
   std::vector<Vector2d> l(aligned_landmarks.size());
   for (size_t i = 0; i < l.size(); ++i) l[i] = aligned_landmarks[i] * k;
-  Vector2d eye_a = Vector2d::Zero(), eye_b = Vector2d::Zero();
-  for (int i = 36; i < 42; ++i) eye_a += l[i] / 6.0;
-  for (int i = 42; i < 48; ++i) eye_b += l[i] / 6.0;
+  const auto [eye_a, eye_b] = EyeCentres(l);
   const Vector2d eye_mid = 0.5 * (eye_a + eye_b);
   const Vector2d across = (eye_b - eye_a).normalized();
   Vector2d up(across.y(), -across.x());
@@ -633,9 +638,7 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
   // Landmarks at work size, the eye line and "up".
   std::vector<Vector2d> l(aligned_landmarks.size());
   for (size_t i = 0; i < l.size(); ++i) l[i] = aligned_landmarks[i] * k;
-  Vector2d eye_a = Vector2d::Zero(), eye_b = Vector2d::Zero();
-  for (int i = 36; i < 42; ++i) eye_a += l[i] / 6.0;
-  for (int i = 42; i < 48; ++i) eye_b += l[i] / 6.0;
+  const auto [eye_a, eye_b] = EyeCentres(l);
   const Vector2d eye_mid = 0.5 * (eye_a + eye_b);
   const Vector2d across = (eye_b - eye_a).normalized();
   Vector2d up(across.y(), -across.x());

@@ -2,22 +2,20 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <vector>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/npy.h"
+#include "hairgan/core/scratch_folder.h"
 
 namespace hairgan {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("hairgan_volume_npy_test_" + name)).string();
-}
-
 TEST(VolumeNpy, Int8Quantisation) {
-  const std::string path = TempPath("vol.npy");
+  const testing::ScratchFolder dir("volume_npy");
+  const std::string path = dir / "vol.npy";
   Volume v(3, 2, 4, 4);
   v.at(0, 1, 2, 3) = 1.0f;
   v.at(1, 1, 2, 3) = -0.5f;
@@ -30,11 +28,11 @@ TEST(VolumeNpy, Int8Quantisation) {
   EXPECT_NEAR(r.at(1, 1, 2, 3), -0.5f, 0.5f / 127);
   EXPECT_NEAR(r.at(2, 0, 0, 0), 0.7071f, 0.5f / 127);
   EXPECT_EQ(r.at(0, 0, 0, 0), 0.0f);
-  std::remove(path.c_str());
 }
 
 TEST(VolumeNpy, OtherShapesAndTypesAreRefusedNamingTheFile) {
-  const std::string path = TempPath("bad.npy");
+  const testing::ScratchFolder dir("volume_npy");
+  const std::string path = dir / "bad.npy";
   const std::vector<float> three(3 * 2 * 2, 0.5f);
   WriteNpy(path, {3, 2, 2}, three.data());
   EXPECT_THROW(ReadVolumeNpy(path), FormatError);
@@ -50,7 +48,7 @@ TEST(VolumeNpy, OtherShapesAndTypesAreRefusedNamingTheFile) {
   nan[5] = std::nanf("");
   WriteNpy(path, {3, 2, 2, 2}, nan.data());
   EXPECT_THROW(ReadVolumeNpy(path), FormatError);
-  std::remove(path.c_str());
+  std::filesystem::remove(path);
   EXPECT_THROW(ReadVolumeNpy(path), IoError);
 }
 

@@ -9,8 +9,8 @@
 namespace hairgan::cli {
 
 // --strands, --no-crown-cover, --root-emergence, --no-image-warp, --unsigned-roots, --no-deform,
-// --no-trim, --trim-tolerance. `options` must outlive the parse (it lives in the command's shared
-// arguments).
+// --no-fit, --no-trim, --trim-tolerance. `options` must outlive the parse (it lives in the
+// command's shared arguments).
 inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_option("--strands", options->growth.strand_count, "Scalp roots to grow")
       ->capture_default_str();
@@ -32,6 +32,9 @@ inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_flag(
       "--no-deform", [options](int64_t) { options->deform.enabled = false; },
       "Do not bend the visible strands towards the image orientation");
+  cmd->add_flag(
+      "--no-fit", [options](int64_t) { options->fit.enabled = false; },
+      "Do not grow the hair's outline out to where the photo's hair mask reaches");
   cmd->add_flag(
       "--no-trim", [options](int64_t) { options->trim.enabled = false; },
       "Do not cut strands where the front view shows them outside the photo's hair mask");

@@ -73,6 +73,7 @@ void SynthesisOptions::Check() const {
   image_warp.Check();
   growth.Check();
   deform.Check();
+  fit.Check();
   trim.Check();
 }
 
@@ -125,10 +126,14 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   DeformStats deform_stats;
   if (maps && options.deform.enabled)
     deform_stats = DeformStrandsToImage(options.deform, *maps, shape, &bust, &hair);
+  FitStats fit_stats;
+  if (maps && maps->channels >= 4 && options.fit.enabled)
+    fit_stats = FitStrandsToMask(options.fit, *maps, bust, &hair);
   TrimStats trim_stats;
   if (maps && maps->channels >= 4 && options.trim.enabled)
     trim_stats = TrimStrandsToMask(options.trim, *maps, &hair);
-  SynthesisResult result{std::move(hair), shape, stats, crown_stats, deform_stats, trim_stats};
+  SynthesisResult result{std::move(hair), shape,     stats,     crown_stats,
+                         deform_stats,    fit_stats, trim_stats};
   result.seconds_shape = t_shape;
   result.seconds_field = t_field;
   result.seconds_growth = stopwatch.Lap();

@@ -2,8 +2,9 @@
 //
 //   volume Y [3, D, H, W] ──► RoughShape (rough_shape.h) ──► GrowthField (orientation_field.h)
 //        ──► optional warp of the front-surface field by the image orientation map
-//        (ImageWarpOptions) ──► GrowStrands (growth.h) ──► HairModel (root first, model space,
-//        metres)
+//        (ImageWarpOptions) ──► GrowStrands (growth.h) ──► with maps: DeformStrandsToImage
+//        (deform.h), FitStrandsToMask (fit_to_mask.h), TrimStrandsToMask (trim_to_mask.h)
+//        ──► HairModel (root first, model space, metres)
 //
 // Every tunable lives in SynthesisOptions (lengths in metres).
 #pragma once
@@ -14,6 +15,7 @@
 #include "hairgan/core/types.h"
 #include "hairgan/synth/crown_cover.h"
 #include "hairgan/synth/deform.h"
+#include "hairgan/synth/fit_to_mask.h"
 #include "hairgan/synth/growth.h"
 #include "hairgan/synth/orientation_field.h"
 #include "hairgan/synth/rough_shape.h"
@@ -41,6 +43,7 @@ struct SynthesisOptions {
   ImageWarpOptions image_warp;
   GrowthOptions growth;
   DeformOptions deform;  // with maps: strands bent to follow the image orientation (deform.h)
+  FitOptions fit;        // with maps: the outline grown out to the hair mask's (fit_to_mask.h)
   TrimOptions trim;      // with maps: strands cut where seen outside the hair mask (trim_to_mask.h)
   void Check() const;
 };
@@ -51,6 +54,7 @@ struct SynthesisResult {
   GrowthStats stats;
   CrownCoverStats crown_stats;
   DeformStats deform_stats;  // zero without maps
+  FitStats fit_stats;        // zero without maps
   TrimStats trim_stats;      // zero without maps
   // Wall-clock timings.
   double seconds_shape = 0, seconds_field = 0, seconds_growth = 0;

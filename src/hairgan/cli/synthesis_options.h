@@ -9,8 +9,8 @@
 namespace hairgan::cli {
 
 // --strands, --no-crown-cover, --root-emergence, --no-image-warp, --unsigned-roots, --no-deform,
-// --no-fit, --no-trim, --trim-tolerance. `options` must outlive the parse (it lives in the
-// command's shared arguments).
+// --no-fit, --no-fill, --no-trim, --trim-tolerance. `options` must outlive the parse (it lives in
+// the command's shared arguments).
 inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_option("--strands", options->growth.strand_count, "Scalp roots to grow")
       ->capture_default_str();
@@ -35,6 +35,10 @@ inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_flag(
       "--no-fit", [options](int64_t) { options->fit.enabled = false; },
       "Do not grow the hair's outline out to where the photo's hair mask reaches");
+  cmd->add_flag(
+      "--no-fill", [options](int64_t) { options->fill.enabled = false; },
+      "Do not add strands along the photo's orientation where its hair mask is left bare (a "
+      "fringe the volume lacks)");
   cmd->add_flag(
       "--no-trim", [options](int64_t) { options->trim.enabled = false; },
       "Do not cut strands where the front view shows them outside the photo's hair mask");

@@ -9,6 +9,7 @@ add_library(hairgan_synth
   synthesize_files.cc
   deform.cc
   fit_to_mask.cc
+  fill_mask.cc
   trim_to_mask.cc
 )
 target_include_directories(hairgan_synth PUBLIC ${HAIRGAN_SRC})
@@ -17,5 +18,5 @@ target_link_libraries(hairgan_synth PUBLIC hairgan_core hairgan_bust hairgan_io 
 
 # The round trip on procedural hairstyles uses the hairgen and dataset layers (tests only).
 hairgan_add_test(hairgan_synth_test
-  SOURCES crown_cover_test.cc rough_shape_test.cc growth_test.cc synthesize_test.cc synthesize_files_test.cc deform_test.cc roundtrip_test.cc trim_to_mask_test.cc fit_to_mask_test.cc
+  SOURCES crown_cover_test.cc rough_shape_test.cc growth_test.cc synthesize_test.cc synthesize_files_test.cc deform_test.cc roundtrip_test.cc trim_to_mask_test.cc fit_to_mask_test.cc fill_mask_test.cc
   LIBS hairgan_synth hairgan_hairgen hairgan_dataset)

@@ -145,4 +145,63 @@ inline double SilhouetteIoU(const HairModel& a, const HairModel& b, int size) {
   return uni ? double(inter) / uni : 1.0;
 }
 
+// The pixels (at size) of the strand points seen in front of the bust (depth map `depth`, X's
+// channel 3, at size).
+inline std::vector<uint8_t> SeenSilhouette(const HairModel& hair, const std::vector<float>& depth,
+                                           int size) {
+  const ImageCamera camera(size);
+  std::vector<uint8_t> out(static_cast<size_t>(size) * size, 0);
+  for (const Strand& strand : hair.strands)
+    for (const Eigen::Vector3f& p : strand) {
+      const Eigen::Vector2d q = camera.PointToPixel(p.cast<double>());
+      const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
+      if (u < 0 || v < 0 || u >= size || v >= size) continue;
+      const size_t i = static_cast<size_t>(v) * size + u;
+      const double z = ModelBox::Origin().z() + depth[i] * ModelBox::Size().z();
+      if (depth[i] > 0 && z > p.z() + 0.002) continue;
+      out[i] = 1;
+    }
+  return out;
+}
+
+// Maps [4, size, size] as X: "hair" (direction (0, −1), down) where `mask` is set, the bust
+// depth in channel 3.
+inline Maps MaskMaps(const std::vector<uint8_t>& mask, const std::vector<float>& depth, int size) {
+  Maps maps(4, size, size);
+  for (int v = 0; v < size; ++v)
+    for (int u = 0; u < size; ++u) {
+      const size_t i = static_cast<size_t>(v) * size + u;
+      maps.at(0, v, u) = mask[i] ? 0.5f : 0.0f;
+      maps.at(1, v, u) = 0.0f;
+      maps.at(2, v, u) = mask[i] ? 1.0f : 0.0f;
+      maps.at(3, v, u) = depth[i];
+    }
+  return maps;
+}
+
+// `mask` (size × size) grown by r pixels (a disc).
+inline std::vector<uint8_t> Dilate(int size, const std::vector<uint8_t>& mask, int r) {
+  std::vector<uint8_t> out(mask.size(), 0);
+  for (int v = 0; v < size; ++v)
+    for (int u = 0; u < size; ++u) {
+      if (!mask[static_cast<size_t>(v) * size + u]) continue;
+      for (int dv = -r; dv <= r; ++dv)
+        for (int du = -r; du <= r; ++du) {
+          const int a = u + du, b = v + dv;
+          if (du * du + dv * dv > r * r || a < 0 || b < 0 || a >= size || b >= size) continue;
+          out[static_cast<size_t>(b) * size + a] = 1;
+        }
+    }
+  return out;
+}
+
+inline double Recall(const std::vector<uint8_t>& reference, const std::vector<uint8_t>& found) {
+  double hit = 0, total = 0;
+  for (size_t i = 0; i < reference.size(); ++i) {
+    total += reference[i] != 0;
+    hit += reference[i] && found[i];
+  }
+  return total > 0 ? hit / total : 0;
+}
+
 }  // namespace hairgan::synth_test

@@ -74,6 +74,7 @@ void SynthesisOptions::Check() const {
   growth.Check();
   deform.Check();
   fit.Check();
+  fill.Check();
   trim.Check();
 }
 
@@ -129,11 +130,14 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   FitStats fit_stats;
   if (maps && maps->channels >= 4 && options.fit.enabled)
     fit_stats = FitStrandsToMask(options.fit, *maps, bust, &hair);
+  FillStats fill_stats;
+  if (maps && maps->channels >= 4 && options.fill.enabled)
+    fill_stats = FillBareMask(options.fill, *maps, bust, &hair);
   TrimStats trim_stats;
   if (maps && maps->channels >= 4 && options.trim.enabled)
     trim_stats = TrimStrandsToMask(options.trim, *maps, &hair);
-  SynthesisResult result{std::move(hair), shape,     stats,     crown_stats,
-                         deform_stats,    fit_stats, trim_stats};
+  SynthesisResult result{std::move(hair), shape,     stats,      crown_stats,
+                         deform_stats,    fit_stats, fill_stats, trim_stats};
   result.seconds_shape = t_shape;
   result.seconds_field = t_field;
   result.seconds_growth = stopwatch.Lap();

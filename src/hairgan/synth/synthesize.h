@@ -3,7 +3,8 @@
 //   volume Y [3, D, H, W] ──► RoughShape (rough_shape.h) ──► GrowthField (orientation_field.h)
 //        ──► optional warp of the front-surface field by the image orientation map
 //        (ImageWarpOptions) ──► GrowStrands (growth.h) ──► with maps: DeformStrandsToImage
-//        (deform.h), FitStrandsToMask (fit_to_mask.h), TrimStrandsToMask (trim_to_mask.h)
+//        (deform.h), FitStrandsToMask (fit_to_mask.h), FillBareMask (fill_mask.h),
+//        TrimStrandsToMask (trim_to_mask.h)
 //        ──► HairModel (root first, model space, metres)
 //
 // Every tunable lives in SynthesisOptions (lengths in metres).
@@ -15,6 +16,7 @@
 #include "hairgan/core/types.h"
 #include "hairgan/synth/crown_cover.h"
 #include "hairgan/synth/deform.h"
+#include "hairgan/synth/fill_mask.h"
 #include "hairgan/synth/fit_to_mask.h"
 #include "hairgan/synth/growth.h"
 #include "hairgan/synth/orientation_field.h"
@@ -44,6 +46,7 @@ struct SynthesisOptions {
   GrowthOptions growth;
   DeformOptions deform;  // with maps: strands bent to follow the image orientation (deform.h)
   FitOptions fit;        // with maps: the outline grown out to the hair mask's (fit_to_mask.h)
+  FillOptions fill;      // with maps: strands added where the mask is bare (fill_mask.h)
   TrimOptions trim;      // with maps: strands cut where seen outside the hair mask (trim_to_mask.h)
   void Check() const;
 };
@@ -55,6 +58,7 @@ struct SynthesisResult {
   CrownCoverStats crown_stats;
   DeformStats deform_stats;  // zero without maps
   FitStats fit_stats;        // zero without maps
+  FillStats fill_stats;      // zero without maps
   TrimStats trim_stats;      // zero without maps
   // Wall-clock timings.
   double seconds_shape = 0, seconds_field = 0, seconds_growth = 0;

@@ -175,47 +175,28 @@ void ComputeScalpFaces(Bust::Shape* s) {
   s->scalp_area = total;
 }
 
-// Landmarks of the procedural bust: the front-view template projected onto the surface; the jaw
-// points on the front-view outline of the face (cranium + face, without ears and neck).
+// Landmarks of the procedural bust: the front-view template projected along −z onto the face
+// (cranium + face, without ears and neck, so no landmark lands on an ear): the first hit of the ray
+// through (x, y), or where the ray passes nearest the face when it misses it (jaw points just
+// outside the outline), moved onto the whole bust's cached surface.
 std::vector<Vector3d> ProceduralLandmarks(const Bust::Shape& s) {
   const ProceduralSdf& sdf = *s.procedural;
   const double z_front = sdf.Bounds().max().z() + 0.05;
   const double z_back = sdf.Bounds().min().z() - 0.05;
-  // Front ray hit on the face-only surface at (x, y), by sphere tracing the analytic distance.
-  auto face_hit = [&](double x, double y, double* z) {
-    double t = 0;
-    while (z_front - t > z_back) {
-      const double d = sdf.FaceDistance(Vector3d(x, y, z_front - t));
-      if (d < 1e-6) {
-        *z = z_front - t;
-        return true;
-      }
-      t += std::max(d, 1e-6);
-    }
-    return false;
-  };
   std::vector<Vector3d> out(68);
-  const Eigen::Vector2d c = sdf.JawCentre();
-  for (int i = 0; i < 17; ++i) {
-    const double a = ProceduralSdf::kLandmarkTemplate[i][0] * M_PI / 180.0;
-    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
-    double lo = 0.0, hi = 0.2, z = 0;
-    for (int k = 0; k < 30; ++k) {
-      const double m = 0.5 * (lo + hi);
-      const Eigen::Vector2d q = c + m * dir;
-      (face_hit(q.x(), q.y(), &z) ? lo : hi) = m;
+  for (int i = 0; i < 68; ++i) {
+    const Vector3d p = sdf.FromReference(Vector3d(ProceduralSdf::kLandmarkTemplate[i][0],
+                                                  ProceduralSdf::kLandmarkTemplate[i][1], 0));
+    // Sphere tracing of the analytic face distance from the front, at least 0.5 mm a step.
+    double z = z_front, nearest_z = z_front, nearest_d = 1e9;
+    while (z > z_back) {
+      const double d = sdf.FaceDistance(Vector3d(p.x(), p.y(), z));
+      if (d < nearest_d) nearest_d = d, nearest_z = z;
+      if (d < 1e-6) break;
+      z -= std::max(d, 5e-4);
     }
-    const Eigen::Vector2d q = c + (lo - 0.0005) * dir;
-    face_hit(q.x(), q.y(), &z);
-    out[i] = s.Project(Vector3d(q.x(), q.y(), z));
-  }
-  for (int i = 17; i < 68; ++i) {
-    const Vector3d ref(ProceduralSdf::kLandmarkTemplate[i][0],
-                       ProceduralSdf::kLandmarkTemplate[i][1], 0);
-    const Vector3d p = sdf.FromReference(ref);
-    const Vector3d origin(p.x(), p.y(), z_front);
-    const std::optional<double> t = s.RayCast(origin, Vector3d(0, 0, -1), z_front - z_back);
-    out[i] = s.Project(t ? Vector3d(origin + *t * Vector3d(0, 0, -1)) : p);
+    if (z <= z_back) z = nearest_z;
+    out[i] = s.Project(Vector3d(p.x(), p.y(), z), 8);
   }
   return out;
 }

@@ -1,9 +1,11 @@
 // The bust: head, neck and shoulders that every hairstyle is grown on (DESIGN.md §2).
 //
 // Frame: model space (metres, y up, +z towards the camera, the face looks along +z). The procedural
-// bust follows the USC-HairSalon head: head top y ≈ 1.887, chin y ≈ 1.55–1.60, head width ≈ 0.16 m
-// without ears (≈ 0.23 m with ears), nose tip z ≈ 0.137, back of head z ≈ −0.12, shoulders reaching
-// |x| ≈ 0.28 at y ≈ 1.45, cut flat at y ≈ 1.40.
+// bust follows the USC-HairSalon head (the head of the field's hairstyles and of Hair-GANs' lab
+// data): head top y ≈ 1.887, chin y ≈ 1.61, head width ≈ 0.20 m without ears (≈ 0.23 m with ears),
+// nose tip z ≈ 0.137, back of head z ≈ −0.12; its 68 landmarks lie within 4 mm rms of the USC
+// head's (interocular distance 88 mm, eyes–mouth 0.87 and eyes–chin 1.44 of it); neck and
+// shoulders reach |x| ≈ 0.28 at y ≈ 1.45, cut flat at y ≈ 1.40.
 //
 // A bust has
 //   - an implicit surface: SignedDistance(p) < 0 inside, > 0 outside, in metres (exact near the
@@ -45,8 +47,8 @@ struct ScalpPoint {
 // Tunables of the procedural bust. Defaults give the USC-like head of the header comment.
 struct BustOptions {
   double head_top_y = 1.887;          // m, highest point of the cranium
-  double chin_y = 1.575;              // m, lowest point of the chin
-  double head_half_width = 0.08;      // m, half of the head width without ears
+  double chin_y = 1.610;              // m, lowest point of the chin
+  double head_half_width = 0.1009;    // m, half of the head width without ears
   double nose_tip_z = 0.137;          // m
   double head_back_z = -0.12;         // m, back of the head
   double shoulder_half_width = 0.28;  // m, |x| reached by the shoulders

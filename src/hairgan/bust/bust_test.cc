@@ -1,6 +1,7 @@
 #include "hairgan/bust/bust.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,12 +49,13 @@ TEST(BustProportions, MatchDesign) {
     for (double y = 1.64; y <= 1.72; y += 0.001)
       nose = std::max(nose, Hit(b, {x, y, 0.5}, {0, 0, -1}).z());
   EXPECT_NEAR(nose, 0.137, 0.002);
-  // Chin: lowest height at which a front ray at x = 0 still hits the face (z > 0.06), not the neck.
+  // Chin: going down from the mouth, the lowest height at which a front ray at x = 0 still hits the
+  // face (z > 0.06) before it first meets the neck behind.
   double chin = 2;
-  for (double y = 1.66; y >= 1.5; y -= 0.0005)
-    if (Hit(b, {0, y, 0.5}, {0, 0, -1}).z() > 0.06) chin = y;
-  EXPECT_GE(chin, 1.55);
-  EXPECT_LE(chin, 1.60);
+  for (double y = 1.66; y >= 1.5 && Hit(b, {0, y, 0.5}, {0, 0, -1}).z() > 0.06; y -= 0.0005)
+    chin = y;
+  EXPECT_GE(chin, 1.60);
+  EXPECT_LE(chin, 1.62);
   // Head width without ears (above the ears) and with ears.
   double half_width = 0, ear_half_width = 0;
   for (double y = 1.60; y <= 1.88; y += 0.002)
@@ -65,8 +67,8 @@ TEST(BustProportions, MatchDesign) {
       const double mx = Hit(b, {-0.5, y, z}, {1, 0, 0}).x();
       EXPECT_NEAR(mx, -x, 1e-3) << "asymmetric at y=" << y << " z=" << z;
     }
-  EXPECT_NEAR(2 * half_width, 0.16, 0.006);
-  EXPECT_NEAR(2 * ear_half_width, 0.23, 0.008);
+  EXPECT_NEAR(2 * half_width, 0.20, 0.006);      // USC head: 0.197 above the ears
+  EXPECT_NEAR(2 * ear_half_width, 0.23, 0.008);  // USC head: 0.230
   // Shoulders: |x| reached at y = 1.45.
   double shoulder = 0;
   for (double z = -0.1; z <= 0.08; z += 0.002)
@@ -146,7 +148,7 @@ TEST(BustDepthMap, MatchesImplicitSurface) {
   const int s = 128;
   const std::vector<float> depth = BustDepthMap(Default(), s);
   const float max_value = *std::max_element(depth.begin(), depth.end());
-  const Eigen::Vector2d nose = ImageCamera(s).PointToPixel({0, 1.677, 0.137});
+  const Eigen::Vector2d nose = ImageCamera(s).PointToPixel(Default().Landmarks()[30]);
   EXPECT_NEAR(max_value, (0.137 - ModelBox::Origin().z()) / ModelBox::Size().z(), 0.01);
   EXPECT_GT(depth[int(nose.y()) * s + int(nose.x())], max_value - 0.02);
   EXPECT_EQ(depth[0], 0.0f);
@@ -178,8 +180,8 @@ TEST(BustLandmarks, OnSurfaceWithDlibLayout) {
   EXPECT_GT(l[30].z(), l[39].z() + 0.02);  // the nose sticks out
   // Subject's right (image left) is −x: jaw 0, right brow 17, right eye 36, mouth corner 48.
   for (int i : {0, 4, 17, 36, 39, 48, 31}) EXPECT_LT(l[i].x(), -0.01) << i;
-  // Eye corners: width and inter-ocular distance of a human face.
-  EXPECT_NEAR(l[45].x() - l[36].x(), 0.092, 0.01);
+  // Outer eye corners as far apart as the USC head's (0.1184 m).
+  EXPECT_NEAR(l[45].x() - l[36].x(), 0.1184, 0.005);
   // Jaw outline goes down monotonically from 0 to 8, and is wider than the eyes.
   for (int i = 1; i <= 8; ++i) EXPECT_LT(l[i].y(), l[i - 1].y()) << i;
   EXPECT_LT(l[0].x(), l[36].x() - 0.01);
@@ -202,6 +204,144 @@ TEST(BustLandmarks, OnSurfaceWithDlibLayout) {
   }
 }
 
+// The 68 landmarks of the USC-HairSalon head (dlib order; x y z, model space): HairStep's
+// data/head_model.obj at the vertex ids of its data/landmark_id_uschair.obj
+// (github.com/GAP-LAB-CUHK-SZ/HairStep). Interocular distance 0.0881 m.
+const double kUscLandmarks[68][3] = {
+    {-0.08733, 1.74707, 0.04193}, {-0.08969, 1.72297, 0.03132}, {-0.08747, 1.70345, 0.02804},
+    {-0.08449, 1.67924, 0.03668}, {-0.07644, 1.65952, 0.04891}, {-0.06680, 1.64773, 0.05905},
+    {-0.05254, 1.63196, 0.06850}, {-0.03255, 1.62329, 0.09533}, {-0.00609, 1.61769, 0.10623},
+    {0.02127, 1.62143, 0.09809},  {0.04322, 1.63284, 0.07875},  {0.06001, 1.64479, 0.06565},
+    {0.07061, 1.65693, 0.05573},  {0.07843, 1.67765, 0.04294},  {0.08203, 1.70188, 0.03414},
+    {0.08441, 1.72133, 0.03738},  {0.08165, 1.74542, 0.04771},  {-0.07639, 1.76738, 0.07609},
+    {-0.07250, 1.77151, 0.08498}, {-0.06284, 1.77563, 0.09791}, {-0.04838, 1.77831, 0.10736},
+    {-0.03114, 1.77082, 0.11267}, {0.02127, 1.77091, 0.11438},  {0.03945, 1.77771, 0.10963},
+    {0.05414, 1.77478, 0.10129},  {0.06448, 1.77004, 0.08941},  {0.06931, 1.76558, 0.08136},
+    {-0.00556, 1.74603, 0.11605}, {-0.00496, 1.72704, 0.12590}, {-0.00566, 1.71451, 0.13146},
+    {-0.00588, 1.70402, 0.13558}, {-0.02474, 1.69257, 0.11159}, {-0.01731, 1.69432, 0.12779},
+    {-0.00586, 1.69570, 0.13657}, {0.00991, 1.69639, 0.12657},  {0.01686, 1.69524, 0.11387},
+    {-0.06322, 1.74328, 0.08601}, {-0.05754, 1.74942, 0.09561}, {-0.04202, 1.75084, 0.10007},
+    {-0.03083, 1.74468, 0.09765}, {-0.04267, 1.73906, 0.09846}, {-0.05446, 1.73833, 0.09572},
+    {0.02031, 1.74530, 0.09939},  {0.03247, 1.75232, 0.10280},  {0.04857, 1.74908, 0.09827},
+    {0.05511, 1.74244, 0.08950},  {0.04856, 1.73832, 0.09695},  {0.03294, 1.73880, 0.10028},
+    {-0.03962, 1.67267, 0.08673}, {-0.02565, 1.67465, 0.10264}, {-0.01253, 1.67506, 0.11117},
+    {-0.00458, 1.67365, 0.11143}, {0.00379, 1.67389, 0.11201},  {0.01818, 1.67240, 0.10472},
+    {0.03370, 1.67120, 0.09206},  {0.01744, 1.66192, 0.09821},  {0.00840, 1.65905, 0.10491},
+    {-0.00438, 1.65693, 0.10736}, {-0.01678, 1.66043, 0.10398}, {-0.02488, 1.66389, 0.09649},
+    {-0.03430, 1.67201, 0.08799}, {-0.01555, 1.67095, 0.10917}, {-0.00459, 1.66924, 0.11198},
+    {0.00707, 1.66950, 0.11020},  {0.02731, 1.66816, 0.08999},  {0.00675, 1.66389, 0.10383},
+    {-0.00413, 1.66320, 0.10595}, {-0.01472, 1.66519, 0.10304},
+};
+
+double Rms(const std::vector<Vector3d>& a, const std::vector<Vector3d>& b) {
+  double s = 0;
+  for (size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]).squaredNorm();
+  return std::sqrt(s / a.size());
+}
+
+TEST(BustLandmarks, MatchTheUscHead) {
+  const std::vector<Vector3d> l = Default().Landmarks();
+  std::vector<Vector3d> usc(68);
+  double mean_x = 0;
+  for (int i = 0; i < 68; ++i) {
+    usc[i] = Vector3d(kUscLandmarks[i][0], kUscLandmarks[i][1], kUscLandmarks[i][2]);
+    mean_x += usc[i].x() / 68;
+  }
+  // The USC face sits 4.1 mm to the subject's right of x = 0 and is slightly asymmetric; the bust
+  // is mirror-symmetric about x = 0 (data mirroring relies on it), which alone leaves 4.7 mm rms.
+  // So the 4 mm bound holds with the face moved back onto the mid-plane (a shift along x only);
+  // the plain rms is bounded by the symmetric floor plus a little.
+  EXPECT_NEAR(mean_x, -0.0041, 2e-4);
+  std::vector<Vector3d> centred = usc;
+  for (Vector3d& p : centred) p.x() -= mean_x;
+  const double rms = Rms(l, centred);
+  EXPECT_LT(rms, 0.004);           // measured 2.7 mm
+  EXPECT_LT(Rms(l, usc), 0.0052);  // measured 4.9 mm (floor 4.7 mm)
+  // Depth alone (the template gives x, y; the surface gives z): measured 2.5 mm.
+  double z2 = 0;
+  for (int i = 0; i < 68; ++i) z2 += std::pow(l[i].z() - usc[i].z(), 2) / 68;
+  EXPECT_LT(std::sqrt(z2), 0.003);
+  for (int i = 0; i < 68; ++i) EXPECT_LT((l[i] - centred[i]).norm(), 0.009) << i;
+  // The face's proportions (the reference file's header): eyes 88 mm apart, eyes–mouth 0.87,
+  // eyes–chin 1.44, jaw 1.92 interocular distances, nose tip 39 mm in front of the eyes.
+  auto mean = [&](int a, int b) {
+    Vector3d c = Vector3d::Zero();
+    for (int i = a; i <= b; ++i) c += l[i];
+    return Vector3d(c / (b - a + 1));
+  };
+  const Vector3d right_eye = mean(36, 41), left_eye = mean(42, 47);
+  const double iod = (left_eye - right_eye).norm();
+  const double eye_y = 0.5 * (right_eye.y() + left_eye.y());
+  EXPECT_NEAR(iod, 0.0881, 0.002);
+  EXPECT_NEAR((eye_y - mean(48, 67).y()) / iod, 0.87, 0.03);
+  EXPECT_NEAR((eye_y - l[8].y()) / iod, 1.44, 0.03);
+  EXPECT_NEAR((l[16] - l[0]).norm() / iod, 1.92, 0.05);
+  EXPECT_NEAR(l[30].z() - 0.5 * (right_eye.z() + left_eye.z()), 0.039, 0.003);
+}
+
+// Vertices of the USC head mesh (as kUscLandmarks; raw, the face 4.1 mm off the mid-plane): the
+// forehead, temples, sides and back of the cranium, cheeks, jaw, chin, under the chin and the neck.
+// The procedural primitives were fitted to these and 200 more.
+const double kUscSurface[][3] = {
+    {-0.010717, 1.763781, 0.115030},  {-0.051916, 1.846347, 0.065955},
+    {-0.015311, 1.837499, 0.095285},  {-0.081792, 1.772180, 0.061955},
+    {-0.013228, 1.794215, 0.113280},  {0.084776, 1.780317, 0.043013},
+    {-0.036023, 1.712083, -0.100373}, {-0.037295, 1.674372, -0.081822},
+    {-0.047782, 1.620068, 0.048531},  {-0.009936, 1.745770, 0.115206},
+    {-0.036188, 1.594958, 0.033329},  {-0.027100, 1.565232, 0.032854},
+    {-0.074276, 1.600036, -0.020426}, {-0.060689, 1.729557, 0.088331},
+    {-0.063261, 1.716184, 0.092347},  {-0.056232, 1.689505, 0.095554},
+    {-0.037722, 1.709213, 0.103661},  {-0.087597, 1.765134, 0.040871},
+    {-0.086676, 1.691069, 0.014929},  {-0.088864, 1.839016, -0.028622},
+    {-0.089031, 1.814932, -0.060348}, {-0.088545, 1.733483, -0.058667},
+    {0.072735, 1.734637, 0.071608},   {0.063556, 1.714604, 0.088408},
+    {0.051214, 1.666278, 0.084822},   {0.072685, 1.656302, 0.024448},
+    {0.061734, 1.632946, 0.017948},   {0.073168, 1.655623, 0.037398},
+    {0.046085, 1.624822, 0.046941},   {-0.007102, 1.610065, 0.081549},
+    {0.037529, 1.646486, 0.086911},   {-0.004455, 1.683577, 0.118305},
+    {0.012807, 1.683578, 0.108218},   {-0.013967, 1.820161, -0.111264},
+    {-0.087182, 1.834469, -0.046515}, {-0.056707, 1.704539, -0.084411},
+    {-0.024757, 1.638858, -0.086548}, {-0.076573, 1.733837, 0.071767},
+    {-0.051371, 1.636176, 0.073384},  {-0.024054, 1.630503, 0.102584},
+};
+
+TEST(BustShape, FollowsTheUscHead) {
+  const Bust& b = Default();
+  double s = 0;
+  int n = 0;
+  for (const auto& v : kUscSurface) {
+    const Vector3d p(v[0] + 0.0041, v[1], v[2]);
+    const double d = b.SignedDistance(p);
+    EXPECT_LT(std::abs(d), 0.006) << p.transpose();
+    s += d * d;
+    ++n;
+  }
+  EXPECT_LT(std::sqrt(s / n), 0.0025);  // measured 1.6 mm
+  // Ears: where the USC head's are (its ear vertices: rim, top, lobe), between the brows' and the
+  // nose base's height, behind the jaw points 0/16, standing 1–2 cm out of the head.
+  const double kUscEar[][3] = {{-0.113653, 1.714793, -0.022798}, {-0.114060, 1.727704, -0.028784},
+                               {-0.106899, 1.747407, -0.023999}, {-0.090277, 1.678803, 0.000720},
+                               {-0.099095, 1.680827, -0.007613}, {-0.110200, 1.699736, -0.020963},
+                               {0.113247, 1.730874, -0.020261},  {0.104387, 1.755918, -0.007017},
+                               {0.109653, 1.751616, -0.010159}};
+  for (const auto& v : kUscEar) EXPECT_LT(std::abs(b.SignedDistance({v[0], v[1], v[2]})), 0.006);
+  const std::vector<Vector3d> l = b.Landmarks();
+  double ear_top = 0, ear_bottom = 9, ear_front = -9;
+  for (double y = 1.60; y <= 1.85; y += 0.001)
+    for (double z = -0.08; z <= 0.06; z += 0.001) {
+      const Vector3d p(0.108, y, z);  // beside the cranium (half-width 0.101)
+      if (b.SignedDistance(p) > 0) continue;
+      ear_top = std::max(ear_top, y);
+      ear_bottom = std::min(ear_bottom, y);
+      ear_front = std::max(ear_front, z);
+    }
+  EXPECT_LT(ear_top, l[19].y() + 0.005);
+  EXPECT_GT(ear_top, l[36].y());
+  EXPECT_GT(ear_bottom, l[33].y() - 0.02);
+  EXPECT_LT(ear_front, l[16].z() - 0.03);
+  EXPECT_GT(b.SignedDistance({0.125, 1.72, -0.02}), 0);
+}
+
 TEST(BustScalp, RootsOnScalpAndUniform) {
   const Bust& b = Default();
   const double area = b.ScalpArea();
@@ -213,6 +353,7 @@ TEST(BustScalp, RootsOnScalpAndUniform) {
   double y_min = 9, y_max = -9;
   const std::vector<Vector3d> l = b.Landmarks();
   const double brow_y = std::max(l[19].y(), l[24].y());
+  double forehead_min = 9;
   for (const ScalpPoint& r : roots) {
     ASSERT_LT(std::abs(b.SignedDistance(r.position)), 1e-3);
     ASSERT_TRUE(b.OnScalp(r.position));
@@ -222,18 +363,22 @@ TEST(BustScalp, RootsOnScalpAndUniform) {
     EXPECT_NEAR(r.azimuth, std::atan2(rel.x(), rel.z()), 1e-9);
     EXPECT_NEAR(r.elevation, std::atan2(rel.y(), std::hypot(rel.x(), rel.z())), 1e-9);
     if (std::abs(r.azimuth) < 0.3) {
-      EXPECT_GT(r.position.y(), brow_y + 0.02);  // forehead
+      // A human forehead: the hairline 5–7 cm above the brows.
+      EXPECT_GT(r.position.y(), brow_y + 0.05);
+      forehead_min = std::min(forehead_min, r.position.y());
     }
     y_min = std::min(y_min, r.position.y());
     y_max = std::max(y_max, r.position.y());
   }
+  EXPECT_LT(forehead_min, brow_y + 0.07);
   EXPECT_GT(y_max, 1.875);
-  EXPECT_GT(y_min, 1.68);
-  EXPECT_LT(y_min, 1.72);
+  // The nape hairline at about the earlobes' height (USC ear lobe y ≈ 1.68).
+  EXPECT_GT(y_min, 1.65);
+  EXPECT_LT(y_min, 1.70);
   // Not on the face, nor on the ears.
   EXPECT_FALSE(b.OnScalp(l[30]));
   EXPECT_FALSE(b.OnScalp(l[27]));
-  EXPECT_FALSE(b.OnScalp(Hit(b, {0.5, 1.715, -0.03}, {-1, 0, 0})));  // ear
+  EXPECT_FALSE(b.OnScalp(Hit(b, {0.5, 1.725, -0.02}, {-1, 0, 0})));  // ear
   EXPECT_FALSE(b.OnScalp({0, 1.95, 0}));                             // off the surface
   EXPECT_TRUE(b.OnScalp(Hit(b, {0, 2.2, 0}, {0, -1, 0})));           // crown
   // Blue-noise spread: nearest-neighbour distances against the spacing sqrt(area / n).
@@ -351,8 +496,10 @@ TEST(BustMesh, ClosedOrientedOnSurface) {
   EXPECT_GT(agree, 0.999 * m.faces.size());
 }
 
+// A file name of this process (ctest may run another build's copy of this test at the same time).
 std::string TempPath(const std::string& name) {
-  return (testing::TempDir().empty() ? std::string("/tmp/") : testing::TempDir()) + name;
+  return (testing::TempDir().empty() ? std::string("/tmp/") : testing::TempDir()) +
+         std::to_string(getpid()) + "_" + name;
 }
 
 TEST(BustObj, RoundTrip) {
@@ -379,9 +526,10 @@ TEST(BustObj, RoundTrip) {
       EXPECT_GT(e, d - 1e-3) << p.transpose();
     }
   }
-  // A point beside the neck that a race in the grid build once got wrong (inside instead of 19 mm
-  // outside).
-  EXPECT_NEAR(loaded.SignedDistance({-0.155754, 1.527719, -0.046007}), 0.01915, 5e-4);
+  // A point beside the neck whose sign the mesh distance once got wrong (uninitialised edge
+  // pseudo-normals, so only after other tests had used the heap): both fields agree there.
+  const Vector3d beside_neck(-0.155754, 1.527719, -0.046007);
+  EXPECT_NEAR(loaded.SignedDistance(beside_neck), b.SignedDistance(beside_neck), 5e-4);
   const auto l0 = b.Landmarks(), l1 = loaded.Landmarks();
   for (int i = 0; i < 68; ++i) {
     EXPECT_LT((l0[i] - l1[i]).norm(), 2e-3) << i;

@@ -11,8 +11,9 @@ using Eigen::Vector3d;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Reference head (the BustOptions defaults).
-constexpr double kRefTop = 1.887, kRefChin = 1.575, kRefHalfWidth = 0.08, kRefNose = 0.137,
+// Reference head (the BustOptions defaults): the USC-HairSalon head's top, chin, cranium
+// half-width, nose tip and back.
+constexpr double kRefTop = 1.887, kRefChin = 1.610, kRefHalfWidth = 0.1009, kRefNose = 0.137,
                  kRefBack = -0.12;
 
 double Ellipsoid(const Vector3d& p, const Vector3d& c, const Vector3d& r) {
@@ -44,118 +45,135 @@ double Smin(double a, double b, double k) {
 }
 double Smax(double a, double b, double k) { return -Smin(-a, -b, k); }
 
-// Ear of the +x side in the reference frame (the bust is mirror-symmetric): a thin ellipsoid whose
-// plane is turned 40° out of the head's side.
+// Ear of the +x side in the reference frame (the bust is mirror-symmetric), as the USC head's: from
+// the lobe (y ≈ 1.68) to above the eyes (y ≈ 1.77), its rim about 1.5 cm out of the head
+// (|x| ≈ 0.115). A thin ellipsoid whose plane is turned 35° out of the head's side and leans out
+// 8° at the top, so it follows the head and stands off it everywhere but at its root (a plate
+// touching the head at its top and its lobe too would leave a tunnel behind it), plus the root
+// that joins its front to the head.
 double EarReference(const Vector3d& q_abs) {
-  static const double kAngle = 40.0 * kPi / 180.0;
-  const Vector3d c(0.0955, 1.715, -0.026);
-  const Vector3d u(std::sin(kAngle), 0, -std::cos(kAngle));  // backwards and outwards
-  const Vector3d n(std::cos(kAngle), 0, std::sin(kAngle));   // ear thickness direction
+  static const double kTurn = 35.0 * kPi / 180.0, kLean = 8.0 * kPi / 180.0;
+  static const Vector3d u(std::sin(kTurn), 0, -std::cos(kTurn));  // backwards and outwards
+  static const Vector3d v(std::sin(kLean), std::cos(kLean), 0);   // up, leaning out
+  static const Vector3d n = u.cross(v).normalized();              // ear thickness direction
+  static const Vector3d w = n.cross(u);                           // up, orthogonal to u
+  const Vector3d c(0.1015, 1.724, -0.015);
   const Vector3d d = q_abs - c;
-  return Ellipsoid(Vector3d(d.dot(u), d.y(), d.dot(n)), Vector3d::Zero(),
-                   Vector3d(0.027, 0.040, 0.0075));
+  const double plate = Ellipsoid(Vector3d(d.dot(u), d.dot(w), d.dot(n)), Vector3d::Zero(),
+                                 Vector3d(0.023, 0.047, 0.008));
+  const double root =
+      Ellipsoid(q_abs, Vector3d(0.093, 1.721, -0.010), Vector3d(0.011, 0.028, 0.016));
+  return Smin(plate, root, 0.008);
 }
 
 // Hairline elevation (degrees above the head-centre plane) as a function of |azimuth| (degrees,
-// 0 = face, 90 = side, 180 = back): forehead, temple recess, sideburn, above the ear, nape.
+// 0 = face, 90 = side, 180 = back): forehead (42° ≈ 6 cm above the brows), temple corners, down the
+// temple to the sideburn in front of the ear (−6° ≈ mid-ear height), over the ear (22°, above its
+// top), behind it and down to the nape (−36°, about the earlobes' height).
 double HairlineElevationDeg(double abs_azimuth_deg) {
-  static const double kAz[] = {0, 35, 55, 68, 80, 90, 105, 118, 140, 180};
-  static const double kEl[] = {24, 22, 14, 4, 12, 15, 15, 6, -12, -22};
+  static const double kAz[] = {0, 25, 40, 52, 62, 70, 76, 84, 92, 104, 114, 124, 140, 160, 180};
+  static const double kEl[] = {42, 41, 37, 26, 10, -4, -6, 6, 22, 24, 18, 0, -22, -33, -36};
   const int n = sizeof(kAz) / sizeof(kAz[0]);
   if (abs_azimuth_deg >= kAz[n - 1]) return kEl[n - 1];
-  for (int i = 1; i < n; ++i) {
-    if (abs_azimuth_deg <= kAz[i]) {
-      double t = (abs_azimuth_deg - kAz[i - 1]) / (kAz[i] - kAz[i - 1]);
-      t = t * t * (3 - 2 * t);  // smooth between the key azimuths
-      return kEl[i - 1] + (kEl[i] - kEl[i - 1]) * t;
-    }
-  }
-  return kEl[n - 1];
+  // Cubic Hermite through the keys (tangents from the neighbouring keys, flat at the face and the
+  // back), so the line has no steps between the key azimuths.
+  auto slope = [&](int i) {
+    if (i == 0 || i == n - 1) return 0.0;
+    return (kEl[i + 1] - kEl[i - 1]) / (kAz[i + 1] - kAz[i - 1]);
+  };
+  int i = 1;
+  while (abs_azimuth_deg > kAz[i]) ++i;
+  const double h = kAz[i] - kAz[i - 1];
+  const double t = (abs_azimuth_deg - kAz[i - 1]) / h;
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * kEl[i - 1] + (t3 - 2 * t2 + t) * h * slope(i - 1) +
+         (-2 * t3 + 3 * t2) * kEl[i] + (t3 - t2) * h * slope(i);
 }
 
 const Vector3d kRefHeadCenter(0, 1.74, -0.005);
 
 }  // namespace
 
-// dlib 68-point order; x < 0 is the subject's right (image left). Jaw entries (0–16) hold the angle
-// (degrees, in the front view, counter-clockwise from +x) of the ray from JawCentre() on which the
-// point lies; the others are (x, y) positions in metres on the reference head.
+// dlib 68-point order; x < 0 is the subject's right (image left). Front-view (x, y) positions in
+// metres on the reference head: the landmarks of the USC-HairSalon head (HairStep's landmark vertex
+// ids on its head mesh) made mirror-symmetric (each point averaged with its mirrored partner; the
+// USC face sits 4 mm off its mid-plane).
 const double ProceduralSdf::kLandmarkTemplate[68][2] = {
     // jaw 0–16: from the subject's right temple down to the chin (8) and up to the left.
-    {162.0, 0},
-    {175.5, 0},
-    {189.0, 0},
-    {202.5, 0},
-    {216.0, 0},
-    {229.5, 0},
-    {243.0, 0},
-    {256.5, 0},
-    {270.0, 0},
-    {283.5, 0},
-    {297.0, 0},
-    {310.5, 0},
-    {324.0, 0},
-    {337.5, 0},
-    {351.0, 0},
-    {364.5, 0},
-    {378.0, 0},
+    {-0.0845, 1.7463},
+    {-0.0871, 1.7222},
+    {-0.0848, 1.7027},
+    {-0.0815, 1.6784},
+    {-0.0735, 1.6582},
+    {-0.0634, 1.6463},
+    {-0.0479, 1.6324},
+    {-0.0269, 1.6224},
+    {0.0000, 1.6177},
+    {0.0269, 1.6224},
+    {0.0479, 1.6324},
+    {0.0634, 1.6463},
+    {0.0735, 1.6582},
+    {0.0815, 1.6784},
+    {0.0848, 1.7027},
+    {0.0871, 1.7222},
+    {0.0845, 1.7463},
     // right brow 17–21 (outer → inner), left brow 22–26 (inner → outer)
-    {-0.056, 1.7505},
-    {-0.047, 1.757},
-    {-0.036, 1.760},
-    {-0.025, 1.7595},
-    {-0.013, 1.7565},
-    {0.013, 1.7565},
-    {0.025, 1.7595},
-    {0.036, 1.760},
-    {0.047, 1.757},
-    {0.056, 1.7505},
+    {-0.0728, 1.7665},
+    {-0.0685, 1.7708},
+    {-0.0585, 1.7752},
+    {-0.0439, 1.7780},
+    {-0.0262, 1.7709},
+    {0.0262, 1.7709},
+    {0.0439, 1.7780},
+    {0.0585, 1.7752},
+    {0.0685, 1.7708},
+    {0.0728, 1.7665},
     // nose bridge 27–30 (top → tip), nostril base 31–35 (right → left)
-    {0.0, 1.737},
-    {0.0, 1.718},
-    {0.0, 1.699},
-    {0.0, 1.680},
-    {-0.016, 1.6665},
-    {-0.008, 1.6635},
-    {0.0, 1.662},
-    {0.008, 1.6635},
-    {0.016, 1.6665},
+    {0.0000, 1.7460},
+    {0.0000, 1.7270},
+    {0.0000, 1.7145},
+    {0.0000, 1.7040},
+    {-0.0208, 1.6939},
+    {-0.0136, 1.6954},
+    {0.0000, 1.6957},
+    {0.0136, 1.6954},
+    {0.0208, 1.6939},
     // right eye 36–41: outer corner, upper lid ×2, inner corner, lower lid ×2
-    {-0.046, 1.7375},
-    {-0.037, 1.7425},
-    {-0.025, 1.7425},
-    {-0.017, 1.7365},
-    {-0.025, 1.7325},
-    {-0.037, 1.7325},
+    {-0.0592, 1.7429},
+    {-0.0531, 1.7492},
+    {-0.0372, 1.7516},
+    {-0.0256, 1.7450},
+    {-0.0378, 1.7389},
+    {-0.0515, 1.7383},
     // left eye 42–47: inner corner, upper lid ×2, outer corner, lower lid ×2
-    {0.017, 1.7365},
-    {0.025, 1.7425},
-    {0.037, 1.7425},
-    {0.046, 1.7375},
-    {0.037, 1.7325},
-    {0.025, 1.7325},
+    {0.0256, 1.7450},
+    {0.0372, 1.7516},
+    {0.0531, 1.7492},
+    {0.0592, 1.7429},
+    {0.0515, 1.7383},
+    {0.0378, 1.7389},
     // outer lip 48–59: right corner, upper lip to the left corner (54), lower lip back
-    {-0.024, 1.625},
-    {-0.015, 1.6315},
-    {-0.006, 1.6345},
-    {0.0, 1.633},
-    {0.006, 1.6345},
-    {0.015, 1.6315},
-    {0.024, 1.625},
-    {0.015, 1.6175},
-    {0.007, 1.6125},
-    {0.0, 1.612},
-    {-0.007, 1.6125},
-    {-0.015, 1.6175},
+    {-0.0367, 1.6719},
+    {-0.0219, 1.6735},
+    {-0.0082, 1.6745},
+    {0.0000, 1.6737},
+    {0.0082, 1.6745},
+    {0.0219, 1.6735},
+    {0.0367, 1.6719},
+    {0.0212, 1.6629},
+    {0.0126, 1.6597},
+    {0.0000, 1.6569},
+    {-0.0126, 1.6597},
+    {-0.0212, 1.6629},
     // inner lip 60–67: right corner, upper inner ×3, left corner, lower inner ×3
-    {-0.019, 1.625},
-    {-0.007, 1.6275},
-    {0.0, 1.627},
-    {0.007, 1.6275},
-    {0.019, 1.625},
-    {0.007, 1.6235},
-    {0.0, 1.623},
-    {-0.007, 1.6235},
+    {-0.0308, 1.6701},
+    {-0.0113, 1.6702},
+    {0.0000, 1.6692},
+    {0.0113, 1.6702},
+    {0.0308, 1.6701},
+    {0.0107, 1.6645},
+    {0.0000, 1.6632},
+    {-0.0107, 1.6645},
 };
 
 ProceduralSdf::ProceduralSdf(const BustOptions& options) : o_(options) {
@@ -166,9 +184,9 @@ ProceduralSdf::ProceduralSdf(const BustOptions& options) : o_(options) {
   anchor_ref_ = Vector3d(0, kRefChin, kRefBack);
   anchor_ = Vector3d(0, o_.chin_y, o_.head_back_z);
   min_scale_ = scale_.minCoeff();
-  head_bound_centre_ = FromReference(Vector3d(0, 1.73, 0));
-  head_bound_radius_ = 0.175 * scale_.maxCoeff();
-  body_top_ = o_.chin_y + 0.085 + 0.06;  // above the neck cone's top cap
+  head_bound_centre_ = FromReference(Vector3d(0, 1.74, -0.005));
+  head_bound_radius_ = 0.19 * scale_.maxCoeff();
+  body_top_ = o_.chin_y + 0.0715 + 0.07;  // above the neck cone's top cap
 }
 
 Vector3d ProceduralSdf::FromReference(const Vector3d& q) const {
@@ -178,66 +196,75 @@ Vector3d ProceduralSdf::ToReference(const Vector3d& p) const {
   return anchor_ref_ + (p - anchor_).cwiseQuotient(scale_);
 }
 
+// The primitives were fitted (least squares of the distance, Levenberg–Marquardt) to 238 vertices
+// of the USC-HairSalon head mesh (cranium, forehead, temples, cheeks, jaw, chin, under the chin,
+// neck, back of the head) and to its 68 landmarks: the surface passes within 1.6 mm rms of those
+// vertices. Paired features are modelled on the +x side (qa) and mirrored.
 double ProceduralSdf::HeadReference(const Vector3d& q, bool ears, bool* near_ear) const {
   const Vector3d qa(std::abs(q.x()), q.y(), q.z());
-  // Cranium and lower face.
-  double d = Ellipsoid(q, Vector3d(0, 1.755, -0.008), Vector3d(0.080, 0.132, 0.112));
-  d = Smin(d, Ellipsoid(q, Vector3d(0, 1.655, 0.02), Vector3d(0.064, 0.080, 0.082)), 0.03);
-  // Face details only matter near the front of the face: skip them far away (exact, since each
-  // blend leaves the shape unchanged beyond its width).
-  const double face_bound = Sphere(q, Vector3d(0, 1.67, 0.075), 0.125);
+  // Cranium and the forehead in front of it.
+  double d = Ellipsoid(q, Vector3d(0, 1.7711, -0.0152), Vector3d(0.1013, 0.1167, 0.1051));
+  d = Smin(d, Ellipsoid(q, Vector3d(0, 1.7901, 0.0232), Vector3d(0.0841, 0.0821, 0.0896)), 0.02);
+  // The face only matters near the front of the head: skip it far away (exact, since each blend
+  // leaves the shape unchanged beyond its width and every face primitive lies inside the sphere).
+  const double face_bound = Sphere(q, Vector3d(0, 1.70, 0.05), 0.12);
   if (face_bound < std::max(d, 0.0) + 0.03) {
-    // Jaw line (both sides; it crosses the mid-plane) and chin.
-    d = Smin(d, Cone(q, Vector3d(0.056, 1.64, -0.01), Vector3d(0.016, 1.592, 0.066), 0.017, 0.017),
-             0.02);
+    // Cheeks (cheekbones and the flat side of the face), jaw line to the chin, chin, and the
+    // rounded front of the jaws under the lips.
+    d = Smin(d, Ellipsoid(qa, Vector3d(0.0399, 1.7060, 0.0449), Vector3d(0.0438, 0.0539, 0.0561)),
+             0.025);
     d = Smin(d,
-             Cone(q, Vector3d(-0.056, 1.64, -0.01), Vector3d(-0.016, 1.592, 0.066), 0.017, 0.017),
+             Cone(qa, Vector3d(0.0559, 1.6614, 0.0366), Vector3d(0.0258, 1.6390, 0.0642), 0.0233,
+                  0.0233),
              0.02);
-    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.598, 0.074), Vector3d(0.024, 0.023, 0.024)), 0.015);
-    // Cheekbones and brow ridges.
-    d = Smin(d, Ellipsoid(qa, Vector3d(0.048, 1.705, 0.058), Vector3d(0.026, 0.018, 0.030)), 0.02);
+    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.6241, 0.0870), Vector3d(0.0294, 0.0128, 0.0223)), 0.015);
+    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.664, 0.064), Vector3d(0.048, 0.048, 0.040)), 0.02);
+    // Brow ridges and eyeballs (shallow sockets: the eyes sit 1 cm behind the brows).
     d = Smin(d,
-             Cone(qa, Vector3d(0.010, 1.754, 0.101), Vector3d(0.050, 1.758, 0.078), 0.007, 0.007),
+             Cone(qa, Vector3d(0.0250, 1.7838, 0.1067), Vector3d(0.0583, 1.7652, 0.0821), 0.0109,
+                  0.0109),
+             0.02);
+    d = Smin(d, Sphere(qa, Vector3d(0.0429, 1.7459, 0.0914), 0.0075), 0.016);
+    // Nose: bridge to tip, its root (joins it to the face along its length: no gap behind it), the
+    // rounded tip (reaching back into the face) and the nostril wings (closed: the surface stays a
+    // sphere topologically).
+    d = Smin(d, Cone(q, Vector3d(0, 1.7541, 0.0982), Vector3d(0, 1.7018, 0.1220), 0.0139, 0.0133),
+             0.015);
+    d = Smin(d, Cone(q, Vector3d(0, 1.745, 0.095), Vector3d(0, 1.700, 0.100), 0.009, 0.014), 0.008);
+    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.697, 0.118), Vector3d(0.0135, 0.011, 0.0185)), 0.006);
+    d = Smin(d, Ellipsoid(qa, Vector3d(0.0125, 1.6945, 0.1065), Vector3d(0.0095, 0.0085, 0.0125)),
              0.012);
-    // Eye sockets, eyeballs.
-    d = Smax(d, -Ellipsoid(qa, Vector3d(0.031, 1.737, 0.103), Vector3d(0.019, 0.011, 0.014)),
-             0.008);
-    d = Smin(d, Sphere(qa, Vector3d(0.031, 1.737, 0.082), 0.0125), 0.003);
-    // Nose: bridge to tip, base, wings.
-    d = Smin(d, Cone(q, Vector3d(0, 1.730, 0.098), Vector3d(0, 1.677, 0.124), 0.006, 0.013), 0.01);
-    d = Smin(d, Cone(q, Vector3d(0, 1.672, 0.118), Vector3d(0, 1.664, 0.100), 0.007, 0.007), 0.006);
-    // Nose root: joins the nose to the face along its whole length (no gap behind it).
-    d = Smin(d, Cone(q, Vector3d(0, 1.728, 0.092), Vector3d(0, 1.674, 0.102), 0.008, 0.015), 0.008);
-    d = Smin(d, Sphere(qa, Vector3d(0.0145, 1.670, 0.108), 0.0095), 0.006);
-    // Lips and the mouth slit.
-    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.633, 0.094), Vector3d(0.024, 0.0075, 0.011)), 0.006);
-    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.617, 0.091), Vector3d(0.021, 0.008, 0.011)), 0.006);
-    d = Smax(d, -Ellipsoid(q, Vector3d(0, 1.625, 0.104), Vector3d(0.022, 0.0018, 0.008)), 0.002);
+    // Upper and lower lip, and the pits of the mouth corners.
+    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.6725, 0.1005), Vector3d(0.030, 0.0055, 0.012)), 0.005);
+    d = Smin(d, Ellipsoid(q, Vector3d(0, 1.659, 0.0955), Vector3d(0.025, 0.0085, 0.0115)), 0.005);
+    d = Smax(d, -Ellipsoid(qa, Vector3d(0.036, 1.6705, 0.095), Vector3d(0.007, 0.0035, 0.007)),
+             0.004);
   }
   if (ears) {
     const double e = EarReference(qa);
     if (near_ear) *near_ear = e < d;
-    d = Smin(d, e, 0.008);
+    d = Smin(d, e, 0.010);
   }
   return d;
 }
 
 double ProceduralSdf::Body(const Vector3d& p) const {
-  const double r_out = 0.048;
-  const double sx = o_.shoulder_half_width - r_out;
   const double top = o_.shoulder_y;
-  double d =
-      RoundedBox(p, Vector3d(0, top - 0.075, -0.018), Vector3d(sx - 0.032, 0.075, 0.085), 0.045);
-  for (double side : {-1.0, 1.0}) {
-    d = Smin(d,
-             Cone(p, Vector3d(side * 0.035, top + 0.03, -0.03), Vector3d(side * sx, top, -0.025),
-                  0.05, r_out),
-             0.04);
-  }
-  const double neck_top = o_.chin_y + 0.085;
-  d = Smin(
-      d, Cone(p, Vector3d(0, o_.cut_y - 0.01, -0.012), Vector3d(0, neck_top, -0.028), 0.064, 0.054),
-      0.03);
+  // Chest: a rounded box under the shoulders, down to the cut.
+  double d = RoundedBox(p, Vector3d(0, top - 0.075, -0.02),
+                        Vector3d(o_.shoulder_half_width - 0.08, 0.075, 0.115), 0.045);
+  // Shoulders: one flat ellipsoid across, from the neck (y ≈ shoulder_y + 0.09) down to
+  // |x| = shoulder_half_width at y = shoulder_y; a smooth dome in the side view, as deep as the
+  // chest (no ball at the shoulder end).
+  const double ry = 0.11, dy = 0.01;
+  const double rx = o_.shoulder_half_width / std::sqrt(1 - (dy / ry) * (dy / ry));
+  d = Smin(d, Ellipsoid(p, Vector3d(0, top - dy, -0.03), Vector3d(rx, ry, 0.14)), 0.03);
+  // Neck (fitted to the USC head's neck between the jaw and y = 1.55), widening a little below.
+  const double neck_top = o_.chin_y + 0.0714;
+  d = Smin(d,
+           Cone(p, Vector3d(0, o_.cut_y - 0.01, -0.0602), Vector3d(0, neck_top, -0.0121), 0.0714,
+                0.0690),
+           0.03);
   return d;
 }
 
@@ -281,18 +308,14 @@ bool ProceduralSdf::InScalpRegion(const Vector3d& p) const {
   const double el = std::atan2(d.y(), std::hypot(d.x(), d.z())) * 180.0 / kPi;
   if (el < HairlineElevationDeg(az)) return false;
   return EarReference(Vector3d(std::abs(d.x() + kRefHeadCenter.x()), d.y() + kRefHeadCenter.y(),
-                               d.z() + kRefHeadCenter.z())) > 0.006;
-}
-
-Eigen::Vector2d ProceduralSdf::JawCentre() const {
-  const Vector3d c = FromReference(Vector3d(0, 1.70, 0));
-  return {c.x(), c.y()};
+                               d.z() + kRefHeadCenter.z())) > 0.009;
 }
 
 Eigen::AlignedBox3d ProceduralSdf::Bounds() const {
-  const double ear_x = 0.116 * scale_.x();
-  const double x = std::max(o_.shoulder_half_width, ear_x);
-  return Eigen::AlignedBox3d(Vector3d(-x, o_.cut_y, std::min(o_.head_back_z, -0.11)),
+  const double ear_x = 0.125 * scale_.x();
+  // The shoulder ellipsoid reaches a little beyond shoulder_half_width below shoulder_y.
+  const double x = std::max(1.05 * o_.shoulder_half_width, ear_x);
+  return Eigen::AlignedBox3d(Vector3d(-x, o_.cut_y, std::min(o_.head_back_z, -0.18)),
                              Vector3d(x, o_.head_top_y, o_.nose_tip_z));
 }
 

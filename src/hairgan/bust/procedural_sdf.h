@@ -35,10 +35,9 @@ class ProceduralSdf {
   Eigen::Vector3d HeadCenter() const;
   // Box holding the whole surface.
   Eigen::AlignedBox3d Bounds() const;
-  // 2D front-view template (x, y) of the 68 landmarks, dlib order, in model space; jaw points
-  // (0–16) are given as directions from `JawCentre()` (their radius comes from the outline).
+  // 2D front-view template (x, y) of the 68 landmarks, dlib order, on the reference head (map with
+  // FromReference); each landmark is the face surface point seen at (x, y) from the front.
   static const double kLandmarkTemplate[68][2];
-  Eigen::Vector2d JawCentre() const;
   // Maps a reference-head point to the configured head (identity for default options) and back.
   Eigen::Vector3d FromReference(const Eigen::Vector3d& q) const;
   Eigen::Vector3d ToReference(const Eigen::Vector3d& p) const;

@@ -232,14 +232,13 @@ std::pair<Vector2d, Vector2d> EyeCentres(const std::vector<Vector2d>& l) {
 
 // The options' lengths (fields ending in _m) are metres on a face whose eyes lie
 // reference_iod_m apart; this is the factor that takes them to the aligned photo's face: its
-// interocular distance in model space (eye centres of landmarks 36–41 and 42–47) over that, and
-// at least 1 (a smaller face, such as a render of a bust whose eyes are closer, keeps the tuned
-// lengths). Aligned faces take the bust's proportions, so the lengths follow the bust.
+// interocular distance in model space (eye centres of landmarks 36–41 and 42–47) over that.
+// Aligned faces take the bust's proportions, so the lengths follow the bust.
 double FaceScale(const HairMaskOptions& options, const std::vector<Vector2d>& aligned_landmarks,
                  int s) {
   const auto [eye_a, eye_b] = EyeCentres(aligned_landmarks);
   const double iod_m = (eye_b - eye_a).norm() * ModelBox::Size().x() / s;
-  return std::max(1.0, iod_m / options.reference_iod_m);
+  return iod_m / options.reference_iod_m;
 }
 
 // The hair mask bounded by the person matte (the header comment's method).

@@ -63,17 +63,17 @@
 namespace hairgan {
 
 // Lengths (the fields ending in _m) are metres on a face whose eyes lie reference_iod_m apart in
-// model space; on a photo whose aligned eyes (eye centres) lie farther apart they grow in
-// proportion, since that distance measures the size of its head in model space, so they follow
-// the person and the bust the photo was aligned onto; on a closer-eyed face they stay as tuned
-// (a render of the bust whose eyes are 62 mm apart). 0.082 m is the median of the development
-// photos (67–90 mm) aligned onto that bust, on which the lengths were tuned.
+// model space; on a photo they scale with its aligned eyes' distance (eye centres), which measures
+// the size of its head in model space, so they follow the person and the bust the photo was
+// aligned onto. The lengths were tuned on an earlier bust with a narrower face; 0.11 m is the
+// reference that fits them to today's bust (its eyes 88 mm apart, as the USC head's), chosen on
+// the development set (docs/photo.md).
 struct HairMaskOptions {
-  double reference_iod_m = 0.082;  // m, > 0
-  int work_size = 256;             // GrabCut resolution, pixels (64 .. 1024)
-  int grabcut_iterations = 4;      // 1 .. 20
-  double face_shrink = 0.06;       // face hull shrunk by this fraction of its size, [0, 0.5]
-  double brow_drop = 0.2;          // brows moved this fraction towards the eyes, [0, 1]
+  double reference_iod_m = 0.11;  // m, > 0
+  int work_size = 256;            // GrabCut resolution, pixels (64 .. 1024)
+  int grabcut_iterations = 4;     // 1 .. 20
+  double face_shrink = 0.06;      // face hull shrunk by this fraction of its size, [0, 0.5]
+  double brow_drop = 0.2;         // brows moved this fraction towards the eyes, [0, 1]
   double crown_fraction = 0.55;  // definite hair above brows + this × (head top − brows), (0, 1)
   double crown_erode_m = 0.01;   // m, ≥ 0
   double hair_band_m = 0.04;     // m, probable hair beyond the head silhouette, ≥ 0
@@ -110,7 +110,7 @@ struct HairMaskOptions {
   // lock_band × the face width outside its outline, from the chin to lock_above_brows × the face
   // width above the brows, farther than lock_across × the face width from its centre line,
   // farther than cap_distance from the cap's colours and lock_skin_distance from the skin's.
-  double cap_distance = 3.0, lock_band = 0.25, lock_above_brows = 0.1, lock_across = 0.35;
+  double cap_distance = 2.0, lock_band = 0.25, lock_above_brows = 0.1, lock_across = 0.35;
   double lock_skin_distance = 2.0;
   // Doubt warnings: more hair pixels than this × work_size on the image / photo edge; the crown's
   // mean colour farther than this (ΔE, CIE76) from the hair beside the face; a hair area outside

@@ -99,9 +99,7 @@ TEST(EstimateHairMask, FindsTheHairCapOfASyntheticPortrait) {
 }
 
 // The lengths are relative to the face: doubling every length together with the reference
-// interocular distance leaves the mask as it was; a twentieth of the lengths alone changes it. The
-// references are below the bust's 62 mm, so that both faces count as larger than the reference (a
-// smaller face keeps the lengths as given).
+// interocular distance leaves the mask as it was; a twentieth of the lengths alone changes it.
 TEST(EstimateHairMask, LengthsAreRelativeToTheFacesInterocularDistance) {
   const int s = 256;
   const std::vector<float> depth = BustDepthMap(TestBust(), s);
@@ -113,7 +111,7 @@ TEST(EstimateHairMask, LengthsAreRelativeToTheFacesInterocularDistance) {
     for (double* m : {&o.crown_erode_m, &o.hair_band_m, &o.max_hair_reach_m, &o.texture_radius_m,
                       &o.face_margin_m, &o.forehead_strip_m, &o.skin_reach_m})
       *m *= f;
-    o.reference_iod_m = reference ? 0.025 * f : 0.025;
+    o.reference_iod_m = reference ? 0.088 * f : 0.088;  // the bust's eyes are 88 mm apart
     return o;
   };
   const std::vector<uint8_t> base = EstimateHairMask(scaled(1, true), image, landmarks, depth);

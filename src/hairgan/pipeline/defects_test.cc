@@ -33,7 +33,7 @@ ReconstructionMetrics MeasureAstronaut(bool crown_cover, double emergence_degree
 TEST(Defects, ExamplePhotoHasNoBaldCrownAndFewStandingStrands) {
   SetThreadCount(0);
   const ReconstructionMetrics m = MeasureAstronaut(true, GrowthOptions{}.root_emergence_degrees);
-  // Measured at 512 px: front 103 px (the parting line), back 5 px; 175 of 9,310 strands (1.9 %).
+  // Measured at 512 px: front 136 px (the parting line), back 10 px; 19 of 9,658 strands (0.2 %).
   EXPECT_LE(m.scalp_holes_back.largest, 40);
   EXPECT_LE(m.scalp_holes_front.largest, 200);
   EXPECT_LT(m.standing.standing, m.standing.upper_head_strands * 3 / 100);
@@ -41,9 +41,10 @@ TEST(Defects, ExamplePhotoHasNoBaldCrownAndFewStandingStrands) {
 }
 
 TEST(Defects, ExamplePhotoHairStaysInsideTheMaskAndFillsIt) {
-  // The front view against the mask used: the trim (synth/trim_to_mask.h) keeps the hair off
-  // what the photo shows as face or background. Measured: precision 0.964, recall 0.950 (without
-  // the trim 0.854 / 0.95 on the same mask).
+  // The front view against the mask used: the fit and fill (synth/fit_to_mask.h, fill_mask.h)
+  // take the hair out to the mask and over the bare forehead it shows, the trim (trim_to_mask.h)
+  // keeps it off what the photo shows as face or background. Measured: precision 0.983, recall
+  // 0.936 (without the fill 0.981 / 0.771: the volume holds no fringe).
   SetThreadCount(0);
   ReconstructOptions options;
   const Reconstruction r = Reconstruct(options, kAstronaut, Bust::Procedural());

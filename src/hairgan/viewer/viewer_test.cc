@@ -54,7 +54,19 @@ double MaxAxisError(const Strand& a, const Strand& b) {
 }
 
 TEST(ViewerGeometry, StrandsRoundTripWithinHalfAQuantum) {
-  HairModel hair = Hairstyle(300, 100);  // steps of a few mm: narrow
+  HairModel hair = Hairstyle(300, 100);  // steps of about 5 mm: narrow, but for a few
+  // Generated strands with a step over 127 quanta (12.7 mm) on an axis need 16-bit deltas too (a
+  // few long strands bent around the shoulders have a 13–17 mm step among their 5 mm ones).
+  int generated_wide = 0;
+  for (const Strand& s : hair.strands) {
+    bool wide = false;
+    for (size_t k = 1; k < s.size(); ++k)
+      wide |= std::lround(1e4 * std::abs(double(s[k].x()) - s[k - 1].x())) > 127 ||
+              std::lround(1e4 * std::abs(double(s[k].y()) - s[k - 1].y())) > 127 ||
+              std::lround(1e4 * std::abs(double(s[k].z()) - s[k - 1].z())) > 127;
+    generated_wide += wide;
+  }
+  EXPECT_LT(generated_wide, 10);
   // A 1-point strand (skipped), a strand with a 5 cm step (wide) and one with ±30 cm steps.
   hair.strands.push_back({Eigen::Vector3f(0, 1.7f, 0.1f)});
   hair.strands.push_back({Eigen::Vector3f(0, 1.7f, 0.1f), Eigen::Vector3f(0.05f, 1.7f, 0.1f),
@@ -64,7 +76,7 @@ TEST(ViewerGeometry, StrandsRoundTripWithinHalfAQuantum) {
   EXPECT_EQ(g.quantum, 1e-4);  // every point is within 3.27 m of the box centre
   EXPECT_EQ(g.strands, hair.NonEmptyStrandCount());
   EXPECT_EQ(g.points, hair.PointCount() - 1);
-  EXPECT_EQ(g.wide_strands, 2);
+  EXPECT_EQ(g.wide_strands, 2 + generated_wide);
   ASSERT_EQ(g.sections.size(), 6u);
   for (const auto& [name, range] : g.sections) EXPECT_EQ(range.first % 4, 0u) << name;
   const HairModel back = DecodeViewerStrands(g);

@@ -10,13 +10,13 @@
 //      smoothing_px as doubled angles weighted by the confidence, channel 2) is traced in steps of
 //      `step` both ways, the way towards the root first (the direction pointing up and towards the
 //      head's middle at the seed, then sign-aligned with the previous step), inside the mask:
-//      rootwards until its front point on the bust is on the scalp under existing hair
-//      (Bust::OnScalp), at most max_root_length; tipwards until it leaves the bare mask, at most
-//      max_length. A streamline that finds no root is dropped.
+//      rootwards until its front point on the bust is on the scalp (Bust::OnScalp, under the
+//      volume's hair or bare), at most max_root_length; tipwards until it leaves the bare mask, at
+//      most max_length. A streamline that finds no root is dropped.
 //   4. strands_per_seed strands side by side across one pixel: root on the scalp at the bust's
-//      front surface, then the streamline lifted to `layer` (up to 1.5 × for the later copies) in
-//      front of the bust's front surface (blended in over the first `layer_ramp` of arc length),
-//      points pushed outside the bust.
+//      front surface, then the streamline lifted to (1 + copy / (2·strands_per_seed))·layer (copy
+//      0, 1, …) in front of the bust's front surface (blended in over the first `layer_ramp` of arc
+//      length), points pushed outside the bust.
 // Frame: model space, metres.
 #pragma once
 

@@ -6,6 +6,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
+#include "hairgan/synth/front_view.h"
 
 namespace hairgan {
 
@@ -72,8 +73,7 @@ void DropSmallComponents(std::vector<uint8_t>* image, int s, int min_area) {
 FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust& bust,
                        HairModel* hair) {
   options.Check();
-  CheckArgument(maps.channels >= 4 && maps.width == maps.height && maps.width > 0,
-                "fill: maps must be [4, S, S] (direction, confidence, bust depth)");
+  synth_internal::CheckFrontViewMaps(maps, "fill");
   FillStats stats;
   if (!options.enabled) return stats;
   const int s = maps.width;
@@ -86,7 +86,7 @@ FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust&
     *v = static_cast<int>(std::floor(q.y()));
     return *u >= 0 && *v >= 0 && *u < s && *v < s;
   };
-  auto in_mask = [&](int u, int v) { return maps.at(0, v, u) > 0 || maps.at(1, v, u) > 0; };
+  auto in_mask = [&](int u, int v) { return synth_internal::MaskAt(maps, u, v); };
 
   // 1. The bare mask.
   std::vector<uint8_t> seen(n, 0), bare(n, 0), added(n, 0);
@@ -95,8 +95,7 @@ FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust&
       const Eigen::Vector2d q = camera.PointToPixel(p.cast<double>());
       const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
       if (u < 0 || v < 0 || u >= s || v >= s) continue;
-      const double depth = maps.at(3, v, u);
-      if (depth > 0 && depth * depth_size + z_min > p.z() + 0.002) continue;
+      if (synth_internal::HiddenByBust(maps, u, v, p.z(), 0.002)) continue;
       Disc(&seen, s, q, options.cover_radius_px);
     }
   for (int v = 0; v < s; ++v)

@@ -6,6 +6,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
+#include "hairgan/synth/front_view.h"
 
 namespace hairgan {
 
@@ -49,8 +50,7 @@ std::vector<double> SmoothCircular(const std::vector<double>& value,
 FitStats FitStrandsToMask(const FitOptions& options, const Maps& maps, const Bust& bust,
                           HairModel* hair) {
   options.Check();
-  CheckArgument(maps.channels >= 4 && maps.width == maps.height && maps.width > 0,
-                "fit: maps must be [4, S, S] (direction, confidence, bust depth)");
+  synth_internal::CheckFrontViewMaps(maps, "fit");
   FitStats stats;
   if (!options.enabled) return stats;
   const int s = maps.width, bins = options.angle_bins;
@@ -71,7 +71,7 @@ FitStats FitStrandsToMask(const FitOptions& options, const Maps& maps, const Bus
   std::vector<double> r_mask(bins, 0.0), r_hair(bins, 0.0), r_head(bins, 0.0);
   for (int v = 0; v < s; ++v)
     for (int u = 0; u < s; ++u)
-      if (maps.at(0, v, u) > 0 || maps.at(1, v, u) > 0) {
+      if (synth_internal::MaskAt(maps, u, v)) {
         const Eigen::Vector2d d = camera.PixelCenter(u, v) - c;
         double& r = r_mask[bin_of(d)];
         r = std::max(r, d.norm());
@@ -86,14 +86,12 @@ FitStats FitStrandsToMask(const FitOptions& options, const Maps& maps, const Bus
     r_head[k] = r;
   }
   // r_hair: farthest strand point seen.
-  const double z_min = ModelBox::Origin().z(), depth_size = ModelBox::Size().z();
   for (const Strand& strand : hair->strands)
     for (const Eigen::Vector3f& p : strand) {
       const Eigen::Vector2d q = camera.PointToPixel(p.cast<double>());
       const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
       if (u < 0 || v < 0 || u >= s || v >= s) continue;
-      const double bust_depth = maps.at(3, v, u);
-      if (bust_depth > 0 && bust_depth * depth_size + z_min > p.z() + 0.002) continue;
+      if (synth_internal::HiddenByBust(maps, u, v, p.z(), 0.002)) continue;
       const Eigen::Vector2d d = Eigen::Vector2d(p.x(), p.y()) - c;
       double& r = r_hair[bin_of(d)];
       r = std::max(r, d.norm());

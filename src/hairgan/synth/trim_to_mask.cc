@@ -6,6 +6,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
+#include "hairgan/synth/front_view.h"
 
 namespace hairgan {
 
@@ -18,8 +19,7 @@ void TrimOptions::Check() const {
 
 TrimStats TrimStrandsToMask(const TrimOptions& options, const Maps& maps, HairModel* hair) {
   options.Check();
-  CheckArgument(maps.channels >= 4 && maps.width == maps.height && maps.width > 0,
-                "trim: maps must be [4, S, S] (direction, confidence, bust depth)");
+  synth_internal::CheckFrontViewMaps(maps, "trim");
   TrimStats stats;
   if (!options.enabled) return stats;
   const int s = maps.width;
@@ -27,7 +27,7 @@ TrimStats TrimStrandsToMask(const TrimOptions& options, const Maps& maps, HairMo
   std::vector<uint8_t> mask(static_cast<size_t>(s) * s), rows(mask.size());
   for (int v = 0; v < s; ++v)
     for (int u = 0; u < s; ++u)
-      mask[static_cast<size_t>(v) * s + u] = maps.at(0, v, u) > 0 || maps.at(1, v, u) > 0;
+      mask[static_cast<size_t>(v) * s + u] = synth_internal::MaskAt(maps, u, v);
   const int r = options.tolerance_px;
   for (int v = 0; v < s; ++v)
     for (int u = 0; u < s; ++u) {
@@ -44,13 +44,11 @@ TrimStats TrimStrandsToMask(const TrimOptions& options, const Maps& maps, HairMo
       mask[static_cast<size_t>(v) * s + u] = any;
     }
   const ImageCamera camera(s);
-  const double z_min = ModelBox::Origin().z(), depth_size = ModelBox::Size().z();
   auto seen_outside = [&](const Eigen::Vector3f& p) {
     const Eigen::Vector2d q = camera.PointToPixel(p.cast<double>());
     const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
     if (u < 0 || v < 0 || u >= s || v >= s) return true;  // outside the picture: not in the photo
-    const double bust = maps.at(3, v, u);
-    if (bust > 0 && bust * depth_size + z_min > p.z() + options.depth_epsilon) return false;
+    if (synth_internal::HiddenByBust(maps, u, v, p.z(), options.depth_epsilon)) return false;
     return !mask[static_cast<size_t>(v) * s + u];
   };
   std::vector<Strand> kept;

@@ -117,6 +117,30 @@ void FaceOptions::Check() const {
                 "face min_face_side must be ≥ 16, got " + std::to_string(min_face_side));
 }
 
+std::vector<uint8_t> NearestFaceRegion(const FaceDetection& detection, int width, int height) {
+  CheckArgument(width >= 1 && height >= 1, "NearestFaceRegion: the photo size must be ≥ 1 × 1");
+  std::vector<FaceBox> boxes{detection.box};
+  boxes.insert(boxes.end(), detection.other_boxes.begin(), detection.other_boxes.end());
+  for (const FaceBox& b : boxes)
+    CheckArgument(b.Width() > 0 && b.Height() > 0, "NearestFaceRegion: empty face box");
+  std::vector<uint8_t> region(static_cast<size_t>(width) * height, 1);
+  if (boxes.size() == 1) return region;
+  auto distance2 = [](const FaceBox& b, double x, double y) {
+    const double dx = x - 0.5 * (b.left + b.right), dy = y - 0.5 * (b.top + b.bottom);
+    return (dx * dx + dy * dy) / (b.Width() * b.Width());
+  };
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const double x = u + 0.5, y = v + 0.5, own = distance2(boxes[0], x, y);
+      for (size_t i = 1; i < boxes.size(); ++i)
+        if (distance2(boxes[i], x, y) < own) {
+          region[static_cast<size_t>(v) * width + u] = 0;
+          break;
+        }
+    }
+  return region;
+}
+
 FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
                          const std::string& photo_name_for_errors) {
   options.Check();
@@ -154,8 +178,12 @@ FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
   FaceDetection out;
   out.face_count = static_cast<int>(faces.size());
   const double inv = 1.0 / scale;
-  out.box = {largest->left() * inv, largest->top() * inv, (largest->right() + 1) * inv,
-             (largest->bottom() + 1) * inv};
+  auto box_of = [&](const dlib::rectangle& r) {
+    return FaceBox{r.left() * inv, r.top() * inv, (r.right() + 1) * inv, (r.bottom() + 1) * inv};
+  };
+  out.box = box_of(*largest);
+  for (const dlib::rectangle& r : faces)
+    if (&r != largest) out.other_boxes.push_back(box_of(r));
   if (out.box.Width() < options.min_face_side)
     throw InvalidArgument("no face found in " + name + " large enough: the largest face is " +
                           std::to_string(std::lround(out.box.Width())) + " pixels wide, at least " +

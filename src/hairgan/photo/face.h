@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,7 @@ struct FaceBox {
 struct FaceDetection {
   int face_count = 0;                      // faces the detector found (all sizes)
   FaceBox box;                             // the largest face (by box area)
+  std::vector<FaceBox> other_boxes;        // the other faces found, photo pixels
   std::vector<Eigen::Vector2d> landmarks;  // its 68 landmarks, photo pixels, dlib order
 };
 
@@ -69,6 +71,15 @@ struct FaceDetection {
 // predictor file when it is missing or malformed.
 FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
                          const std::string& photo_name_for_errors);
+
+// Group photos and collages: photo pixel (u, v) belongs to the face of `detection.box` when no
+// face of detection.other_boxes is nearer, the distance from the pixel's centre to a box's
+// centre being measured in that box's widths (so a larger, nearer face claims more: the regions
+// are those of a multiplicatively weighted Voronoi diagram; two faces of one size split the
+// photo along the perpendicular bisector of their centres). Returns width × height bytes
+// [v·width + u], 1 = the face's, all 1 without other faces. InvalidArgument for a size < 1 or an
+// empty box.
+std::vector<uint8_t> NearestFaceRegion(const FaceDetection& detection, int width, int height);
 
 // Loads (once per process and path) the detector and the shape predictor that DetectFace uses, so
 // callers can time or pay the one-off cost (about a second for the 100 MB model) up front. Throws

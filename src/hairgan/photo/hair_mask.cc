@@ -395,6 +395,12 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
       const bool beside_neck = h > long_hair_h && a > options.long_hair_across * face_width_m;
       label = h > h_chin || beside_neck ? cv::GC_PR_FGD : cv::GC_PR_BGD;
       if (skin_like.at<uint8_t>(v, u)) label = cv::GC_PR_BGD;
+      // Nearer the skin's colour than the crown's: probably not hair (a receding forehead
+      // lighter or redder than the cheeks, which the skin model alone does not call skin).
+      if (label == cv::GC_PR_FGD && !crown_colours.empty() && skin.count > 0) {
+        const cv::Vec3f c = lab.at<cv::Vec3f>(v, u);
+        if (skin_distance(c) < crown_colours.Distance(c)) label = cv::GC_PR_BGD;
+      }
       const bool neck = h < h_chin && a < options.neck_fraction * jaw_half;
       if (neck || face.at<uint8_t>(v, u) || face_skin.at<uint8_t>(v, u)) label = cv::GC_BGD;
     }

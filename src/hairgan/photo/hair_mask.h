@@ -15,13 +15,16 @@
 // blond hair), the neck column below the chin, pixels outside the photo; definite hair = the
 // crown; probable hair = the rest of the person above the chin and beside the neck down to
 // long_hair_below_chin face widths under it (long hair); probable background = the rest of the
-// person below the chin and skin-coloured pixels. Outside the person the image handed to GrabCut is
-// one flat colour, so its background model learns face, skin and clothes, not the real background
-// (dark hair on a dark background stays hair). Then the Gabor cue, the components touching the
-// definite hair, small holes, ∩ person. Headwear (the hair above the crown level far in colour
-// from the hair beside the face, headwear_delta_e): the cap (that hair above the brows, of the
-// crown's colours) becomes definite background and the pixels next to the face outline that are
-// of neither the cap's nor the skin's colours definite hair, and GrabCut runs again. Then the
+// person below the chin, skin-coloured pixels, and pixels nearer (Mahalanobis) the skin's colour
+// model than the crown's clusters (a receding forehead lighter or redder than the cheeks). A
+// person matte shared by several faces (a group photo, a collage) is cut to this face's part
+// before it comes here (photo_to_maps.h, NearestFaceRegion). Outside the person the image handed
+// to GrabCut is one flat colour, so its background model learns face, skin and clothes, not the
+// real background (dark hair on a dark background stays hair). Then the Gabor cue, the components
+// touching the definite hair, small holes, ∩ person. Headwear (the hair above the crown level far
+// in colour from the hair beside the face, headwear_delta_e): the cap (that hair above the brows,
+// of the crown's colours) becomes definite background and the pixels next to the face outline that
+// are of neither the cap's nor the skin's colours definite hair, and GrabCut runs again. Then the
 // up-sampling as below. Doubts go to `warnings` (hair on the image / photo edge, headwear, an
 // unusual hair area, no non-skin crown); see HairMaskOptions. Still wrong on the hair under a cap
 // (grey locks of the skin's lightness), foreheads lighter than the cheeks, dark hair against dark

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -228,6 +229,54 @@ TEST(DetectFace, TooSmallPhotoGivesSizes) {
   FaceOptions upsampled;
   upsampled.upsample = 1;
   EXPECT_THROW(DetectFace(upsampled, ReadPhoto(tiny_face), tiny_face), FaceNotFound);
+}
+
+TEST(NearestFaceRegion, WeightedVoronoiOfTheFaceBoxes) {
+  // Alone, the face owns the photo.
+  FaceDetection d;
+  d.box = {30, 30, 70, 70};  // centre (50, 50), 40 wide
+  const std::vector<uint8_t> alone = NearestFaceRegion(d, 200, 100);
+  EXPECT_EQ(std::count(alone.begin(), alone.end(), 1), 200 * 100);
+  // Two faces of one size: the bisector x = 100 splits the photo.
+  d.other_boxes = {{130, 30, 170, 70}};
+  const std::vector<uint8_t> halves = NearestFaceRegion(d, 200, 100);
+  for (int v : {0, 50, 99}) {
+    EXPECT_EQ(halves[v * 200 + 99], 1);
+    EXPECT_EQ(halves[v * 200 + 100], 0);
+  }
+  EXPECT_EQ(std::count(halves.begin(), halves.end(), 1), 100 * 100);
+  // A face 4 times as wide claims 4 times as far along the line of centres: (x − 60) / 80 =
+  // (140 − x) / 20 at x = 124.
+  d.box = {20, 10, 100, 90};             // centre (60, 50), 80 wide
+  d.other_boxes = {{130, 40, 150, 60}};  // centre (140, 50), 20 wide
+  const std::vector<uint8_t> weighted = NearestFaceRegion(d, 200, 100);
+  EXPECT_EQ(weighted[50 * 200 + 123], 1);
+  EXPECT_EQ(weighted[50 * 200 + 124], 0);
+  EXPECT_EQ(weighted[50 * 200 + 199], 1);  // beyond the small face: the large one's again
+  EXPECT_THROW(NearestFaceRegion(d, 0, 100), InvalidArgument);
+}
+
+TEST(DetectFace, TwoAstronautsSideBySideSplitTheMatteAtTheSeam) {
+  // Her head (a 300 × 300 crop), twice.
+  cv::Mat one = cv::imread(kAstronaut)(cv::Rect(80, 0, 300, 300)), two;
+  cv::hconcat(one, one, two);
+  const std::string path = TempPath("two_astronauts.png");
+  cv::imwrite(path, two);
+  const FaceDetection face = DetectFace({}, ReadPhoto(path), path);
+  EXPECT_EQ(face.face_count, 2);
+  ASSERT_EQ(face.other_boxes.size(), 1u);
+  // The same face 300 px further, boxed to within 2 px.
+  EXPECT_NEAR(std::abs(face.other_boxes[0].left - face.box.left), 300, 2);
+  const std::vector<uint8_t> own = NearestFaceRegion(face, 600, 300);
+  // The chosen face's half, to within 5 columns: the two boxes (88 and 87 px wide, 298 px
+  // apart) put the seam at x ≈ 295.
+  const bool left = face.box.left < 300;
+  const int owned = static_cast<int>(std::count(own.begin(), own.end(), 1));
+  EXPECT_NEAR(owned, 300 * 300, 5 * 300);
+  for (int v : {0, 150, 299}) {
+    EXPECT_EQ(own[v * 600 + (left ? 285 : 315)], 1);
+    EXPECT_EQ(own[v * 600 + (left ? 315 : 285)], 0);
+  }
 }
 
 TEST(AlignToBust, AstronautRolledAndMirrored) {

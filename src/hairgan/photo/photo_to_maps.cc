@@ -88,7 +88,14 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   timer.Done("warp");
 #ifdef HAIRGAN_HAS_PERSON_MATTE
   if (use_matte) {
-    const PersonMatte matte = ComputePersonMatte(options.matte, photo);
+    PersonMatte matte = ComputePersonMatte(options.matte, photo);
+    // A group photo or a collage: the person is the part of the matte nearer this face than
+    // any other (a neighbour's hair is not this person's).
+    if (!r.face.other_boxes.empty()) {
+      const std::vector<uint8_t> own = NearestFaceRegion(r.face, photo.width, photo.height);
+      for (size_t i = 0; i < own.size(); ++i)
+        if (!own[i]) matte.probability.pixels[i] = 0;
+    }
     r.person = WarpToModelSpace(matte.probability, r.alignment, s);
   }
 #endif

@@ -5,7 +5,8 @@
 //   landmarks ──AlignToBust──► s, t (for the image) and the head rotation r (for the bust)
 //   photo ──WarpToModelSpace(s, t)──► aligned S × S image (the model-space camera of the box)
 //   bust ──PoseBust(r) (bust/pose_bust.h: turned about the box centre)──► posed bust ──► depth
-//   photo ──ComputePersonMatte (MediaPipe selfie model)──WarpToModelSpace──► person matte
+//   photo ──ComputePersonMatte (MediaPipe selfie model)──∩ NearestFaceRegion (other faces found:
+//     a group photo, a collage)──WarpToModelSpace──► person matte
 //   aligned image, person matte ──EstimateHairMask (hair_mask.h) or mask_path──► mask
 //   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──
 //     EncodeMaps(depth)──► X [4, S, S]
@@ -69,7 +70,8 @@ struct PhotoResult {
   HairMaskSeeds mask_seeds;       // GrabCut seeds (empty when mask_from_file)
   // The space the mask file was read in (kAuto when not from file).
   MaskSpace mask_space = MaskSpace::kAuto;
-  // S × S, 1 channel: the person matte warped like the photo (0 outside it); empty when not
+  // S × S, 1 channel: the person matte, 0 where another face found is nearer (NearestFaceRegion),
+  // warped like the photo (0 outside it); empty when not
   // computed (mask_from_file, person_matte false, or a build without it).
   Image person;
   // Doubts about the automatic mask (hair touching the edge, headwear suspected, an unusual hair

@@ -241,6 +241,66 @@ double FaceScale(const HairMaskOptions& options, const std::vector<Vector2d>& al
   return iod_m / options.reference_iod_m;
 }
 
+// HairMaskOptions::outside_band_m: continues `mask` (S × S bytes) outside the photo (coverage 0)
+// over the posed bust's head above the chin, grown by outside_band_m, when enough of the photo
+// edge beside that head is hair. Returns the pixels added.
+int ContinueHairOutsidePhoto(const HairMaskOptions& options,
+                             const std::vector<Vector2d>& aligned_landmarks,
+                             const std::vector<float>& bust_depth,
+                             const std::vector<uint8_t>& coverage, std::vector<uint8_t>* mask) {
+  const int s = static_cast<int>(std::lround(std::sqrt(static_cast<double>(bust_depth.size()))));
+  if (coverage.empty() || options.outside_band_m <= 0) return 0;
+  const double mpp = ModelBox::Size().x() / s / FaceScale(options, aligned_landmarks, s);
+  const auto [eye_a, eye_b] = EyeCentres(aligned_landmarks);
+  const Vector2d eye_mid = 0.5 * (eye_a + eye_b), across = (eye_b - eye_a).normalized();
+  Vector2d up(across.y(), -across.x());
+  if (up.y() > 0) up = -up;
+  const double chin = (aligned_landmarks[8] - eye_mid).dot(up);
+  cv::Mat head(s, s, CV_8U, cv::Scalar(0)), outside(s, s, CV_8U, cv::Scalar(0));
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u) {
+      const size_t i = static_cast<size_t>(v) * s + u;
+      if (bust_depth[i] > 0 && (Vector2d(u + 0.5, v + 0.5) - eye_mid).dot(up) > chin)
+        head.at<uint8_t>(v, u) = 255;
+      if (!coverage[i]) outside.at<uint8_t>(v, u) = 255;
+    }
+  cv::dilate(head, head, Disk(options.outside_band_m / mpp));
+  // The photo's edge beside the head: covered pixels of the grown head within `reach` of the
+  // uncovered ones (the mask stops a pixel or two short of the edge: the matte's and the mask's
+  // bilinear warps blend the photo with the outside there; 2 work pixels).
+  const int reach = 2 * std::max(1, s / std::min(options.work_size, s));
+  cv::Mat next_to_outside;
+  cv::dilate(outside, next_to_outside,
+             cv::getStructuringElement(cv::MORPH_RECT, {2 * reach + 1, 2 * reach + 1}));
+  int edge = 0, hair_edge = 0;
+  cv::Mat seeds(s, s, CV_8U, cv::Scalar(0));
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u) {
+      const size_t i = static_cast<size_t>(v) * s + u;
+      if (!coverage[i] || !head.at<uint8_t>(v, u) || !next_to_outside.at<uint8_t>(v, u)) continue;
+      ++edge;
+      if ((*mask)[i]) ++hair_edge, seeds.at<uint8_t>(v, u) = 255;
+    }
+  if (hair_edge == 0 || hair_edge < options.outside_min_fraction * edge) return 0;
+  // The components of the grown head outside the photo or within `reach` of it (which joins the
+  // seeds to it) that hold a seed.
+  const cv::Mat region = head & (outside | next_to_outside);
+  cv::Mat components;
+  const int count = cv::connectedComponents(region, components, 8, CV_32S);
+  std::vector<uint8_t> keep(count, 0);
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u)
+      if (seeds.at<uint8_t>(v, u)) keep[components.at<int>(v, u)] = 1;
+  int added = 0;
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u) {
+      const size_t i = static_cast<size_t>(v) * s + u;
+      if (!coverage[i] && head.at<uint8_t>(v, u) && keep[components.at<int>(v, u)] && !(*mask)[i])
+        (*mask)[i] = 1, ++added;
+    }
+  return added;
+}
+
 // The hair mask bounded by the person matte (the header comment's method).
 std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image& aligned,
                                     const std::vector<Vector2d>& aligned_landmarks,
@@ -517,7 +577,8 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
     }
   }
 
-  // Doubts.
+  // Doubts (the edge's warning waits for ContinueHairOutsidePhoto, below).
+  int edge_pixels = 0;
   {
     int edge = 0;
     for (int v = 0; v < w; ++v)
@@ -530,9 +591,7 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
                              !small_cover.at<uint8_t>(v, std::min(u + 1, w - 1));
         edge += at_edge;
       }
-    if (edge > options.border_warning_fraction * w)
-      warn("the hair reaches the edge of the photo or of the aligned image (" +
-           std::to_string(edge) + " work pixels): hair outside it is missing from the mask");
+    if (edge > options.border_warning_fraction * w) edge_pixels = edge;
     const double fraction =
         cv::countNonZero(hair) / std::max(1.0, 1.0 * cv::countNonZero(face_outline));
     if (fraction < options.min_hair_to_face || fraction > options.max_hair_to_face) {
@@ -561,6 +620,16 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
       mask[i] = big.at<float>(v, u) >= 0.5f && (coverage.empty() || coverage[i]) &&
                 person[i] >= options.person_threshold;
     }
+  const int continued =
+      ContinueHairOutsidePhoto(options, aligned_landmarks, bust_depth, coverage, &mask);
+  if (continued > 0)
+    warn(
+        "the hair reaches the edge of the photo: it is continued outside the photo over the head "
+        "(" +
+        std::to_string(continued) + " pixels, a guess); check mask.png");
+  else if (edge_pixels > 0)
+    warn("the hair reaches the edge of the photo or of the aligned image (" +
+         std::to_string(edge_pixels) + " work pixels): hair outside it is missing from the mask");
   if (seeds) {
     cv::Mat big_labels;
     cv::resize(labels, big_labels, cv::Size(s, s), 0, 0, cv::INTER_NEAREST);
@@ -602,6 +671,8 @@ void HairMaskOptions::Check() const {
                     lock_skin_distance >= 0,
                 "mask headwear options: cap_distance, lock_band > 0; lock_above_brows, "
                 "lock_across, lock_skin_distance ≥ 0");
+  CheckArgument(outside_band_m >= 0 && outside_min_fraction > 0 && outside_min_fraction <= 1,
+                "mask outside_band_m must be ≥ 0 and outside_min_fraction in (0, 1]");
   CheckArgument(border_warning_fraction >= 0 && headwear_delta_e > 0 && min_hair_to_face >= 0 &&
                     max_hair_to_face > min_hair_to_face,
                 "mask warning thresholds: border_warning_fraction ≥ 0, headwear_delta_e > 0, "
@@ -748,6 +819,7 @@ std::vector<uint8_t> EstimateHairMask(const HairMaskOptions& options, const Imag
       const size_t i = static_cast<size_t>(v) * s + u;
       mask[i] = big.at<float>(v, u) >= 0.5f && (coverage.empty() || coverage[i]);
     }
+  ContinueHairOutsidePhoto(options, aligned_landmarks, bust_depth, coverage, &mask);
   if (seeds) {
     cv::Mat big_labels;
     cv::resize(labels, big_labels, cv::Size(s, s), 0, 0, cv::INTER_NEAREST);

@@ -120,6 +120,12 @@ struct HairMaskOptions {
   // [min, max] × the face hull's.
   double border_warning_fraction = 0.1;
   double headwear_delta_e = 45.0;
+  // Hair cut off by the photo's edge (a portrait cropped through the head; with `coverage` only):
+  // when at least outside_min_fraction of the photo-edge pixels next to the head (the posed bust's
+  // silhouette above the chin grown by outside_band_m) are hair, the hair goes on outside the
+  // photo over that grown head (the components of it that the hair reaches), so the crown above
+  // the photo's top edge is not bald. 0 = off; m ≥ 0, fraction in (0, 1].
+  double outside_band_m = 0.02, outside_min_fraction = 0.3;
   double min_hair_to_face = 0.25, max_hair_to_face = 4.0;
 
   void Check() const;  // throws InvalidArgument naming the field

@@ -375,6 +375,46 @@ TEST(PhotoToMaps, AstronautMaskCoversHairNotFace) {
   }
 }
 
+// Mask pixels outside the photo (coverage 0), and those of them above the eyes.
+std::pair<size_t, size_t> HairOutsideThePhoto(const PhotoResult& r) {
+  const int s = r.aligned.width;
+  const double eye_v = 0.5 * (r.aligned_landmarks[36].y() + r.aligned_landmarks[45].y());
+  size_t outside = 0, above_eyes = 0;
+  for (size_t i = 0; i < r.mask.size(); ++i)
+    if (r.mask[i] && !r.coverage[i]) {
+      ++outside;
+      above_eyes += static_cast<double>(i / s) < eye_v;
+    }
+  return {outside, above_eyes};
+}
+
+TEST(PhotoToMaps, HairCutByThePhotosTopEdgeGoesOnOverTheHead) {
+  // Uncropped, her hair lies inside the photo: nothing is added outside it.
+  EXPECT_EQ(HairOutsideThePhoto(Astronaut()).first, 0u);
+  // The photo cropped through her crown (the top 70 rows cut off).
+  const std::string path = TempPath("astronaut_cropped.png");
+  cv::imwrite(path, cv::imread(kAstronaut)(cv::Rect(0, 70, 512, 442)));
+  const PhotoResult r = PhotoToMaps(PhotoOptions{}, path, TestBust());
+  const auto [outside, above_eyes] = HairOutsideThePhoto(r);
+  const size_t hair = static_cast<size_t>(Fraction(r.mask) * r.mask.size());
+  EXPECT_GT(outside, hair / 20) << outside << " of " << hair;
+  EXPECT_EQ(above_eyes, outside);
+  bool warned = false;
+  for (const std::string& w : r.warnings)
+    warned |= w.find("continued outside the photo") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // Off: the mask stops at the photo's edge, the same inside it.
+  PhotoOptions off;
+  off.mask.outside_band_m = 0;
+  const PhotoResult cut = PhotoToMaps(off, path, TestBust());
+  EXPECT_EQ(HairOutsideThePhoto(cut).first, 0u);
+  size_t differ = 0;
+  for (size_t i = 0; i < r.mask.size(); ++i) differ += r.coverage[i] && r.mask[i] != cut.mask[i];
+  EXPECT_EQ(differ, 0u);
+  for (const std::string& w : cut.warnings)
+    EXPECT_EQ(w.find("continued outside the photo"), std::string::npos) << w;
+}
+
 TEST(PhotoToMaps, DirectionsFollowTheGrowthPrior) {
   // The directed field agrees with the growth prior of the posed bust (the ambiguity was resolved
   // against it; diffusion fills the unconfident pixels from the resolved ones), and the hair does

@@ -130,10 +130,18 @@ PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation
 // How views.png and the metrics' front and back renders are drawn: `size` pixels, the turned bust
 // drawn, the strands in the photo's hair colour (MedianMaskedColor; RenderOptions' brown when the
 // mask is empty).
+std::optional<Eigen::Vector3f> PhotoHairColor(const PhotoResult& photo) {
+  if (photo.coverage.empty()) return MedianMaskedColor(photo.aligned, photo.mask);
+  std::vector<uint8_t> seen = photo.mask;
+  for (size_t i = 0; i < seen.size() && i < photo.coverage.size(); ++i)
+    if (!photo.coverage[i]) seen[i] = 0;
+  return MedianMaskedColor(photo.aligned, seen);
+}
+
 RenderOptions PreviewRenderOptions(const Reconstruction& r, int size) {
   RenderOptions ro;
   ro.size = size;
-  if (const auto color = MedianMaskedColor(r.photo.aligned, r.photo.mask)) ro.hair_color = *color;
+  if (const auto color = PhotoHairColor(r.photo)) ro.hair_color = *color;
   return ro;
 }
 

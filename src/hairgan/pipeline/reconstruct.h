@@ -14,6 +14,7 @@
 // (they match the photo when rendered with the fixed camera of DESIGN.md §2).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -106,9 +107,13 @@ struct ReconstructionMetrics {
 };
 ReconstructionMetrics MeasureReconstruction(const Reconstruction& reconstruction);
 
+// The photo's hair colour: the median (MedianMaskedColor) of the aligned image over the mask's
+// pixels that lie inside the photo (the mask continued past the photo's edge is black there);
+// none when there are none.
+std::optional<Eigen::Vector3f> PhotoHairColor(const PhotoResult& photo);
+
 // How views.png and the metrics' front and back renders are drawn: `size` pixels, the turned bust
-// drawn, the strands in the photo's hair colour (MedianMaskedColor; RenderOptions' brown when the
-// mask is empty).
+// drawn, the strands in the photo's hair colour (PhotoHairColor; RenderOptions' brown without).
 RenderOptions PreviewRenderOptions(const Reconstruction& reconstruction, int size);
 
 // The maps of a training sample as a PhotoResult (for measuring the pipeline on synthetic data):

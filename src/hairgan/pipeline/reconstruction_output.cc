@@ -167,10 +167,9 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     WritePng(path("confidence.png"), MapChannel(r.photo.x, 2));
     WritePng(path("depth.png"), MapChannel(r.photo.x, 3));
     WritePng(path("overlay.png"), TileImages({Rgb(r.photo.aligned), PhotoOverlay(r.photo)}));
-    // The hair colour of the photo (the median inside the mask): the previews and the
-    // interactive page draw the strands in it.
-    const std::optional<Eigen::Vector3f> hair_color =
-        MedianMaskedColor(r.photo.aligned, r.photo.mask);
+    // The hair colour of the photo (the median inside the mask and the photo): the previews and
+    // the interactive page draw the strands in it.
+    const std::optional<Eigen::Vector3f> hair_color = PhotoHairColor(r.photo);
     {
       const std::vector<RenderResult> rendered = rendering.get();
       std::vector<Image> pictures;

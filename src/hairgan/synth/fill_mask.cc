@@ -79,12 +79,8 @@ FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust&
   const int s = maps.width;
   const size_t n = static_cast<size_t>(s) * s;
   const ImageCamera camera(s);
-  const double z_min = ModelBox::Origin().z(), depth_size = ModelBox::Size().z();
   auto pixel_of = [&](const Eigen::Vector2d& xy, int* u, int* v) {
-    const Eigen::Vector2d q = camera.PointToPixel({xy.x(), xy.y(), 0.0});
-    *u = static_cast<int>(std::floor(q.x()));
-    *v = static_cast<int>(std::floor(q.y()));
-    return *u >= 0 && *v >= 0 && *u < s && *v < s;
+    return synth_internal::PixelOf(camera, s, {xy.x(), xy.y(), 0.0}, u, v);
   };
   auto in_mask = [&](int u, int v) { return synth_internal::MaskAt(maps, u, v); };
 
@@ -92,11 +88,10 @@ FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust&
   std::vector<uint8_t> seen(n, 0), bare(n, 0), added(n, 0);
   for (const Strand& strand : hair->strands)
     for (const Eigen::Vector3f& p : strand) {
-      const Eigen::Vector2d q = camera.PointToPixel(p.cast<double>());
-      const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
-      if (u < 0 || v < 0 || u >= s || v >= s) continue;
+      int u, v;
+      if (!synth_internal::PixelOf(camera, s, p.cast<double>(), &u, &v)) continue;
       if (synth_internal::HiddenByBust(maps, u, v, p.z(), 0.002)) continue;
-      Disc(&seen, s, q, options.cover_radius_px);
+      Disc(&seen, s, camera.PointToPixel(p.cast<double>()), options.cover_radius_px);
     }
   for (int v = 0; v < s; ++v)
     for (int u = 0; u < s; ++u) {
@@ -148,9 +143,7 @@ FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust&
   };
   auto front_z = [&](const Eigen::Vector2d& xy, double* z) {
     int u, v;
-    if (!pixel_of(xy, &u, &v) || maps.at(3, v, u) <= 0) return false;
-    *z = z_min + maps.at(3, v, u) * depth_size;
-    return true;
+    return pixel_of(xy, &u, &v) && synth_internal::BustFrontZ(maps, u, v, z);
   };
   // Traces from `start` along the field, first step along `first`, until `stop` says so.
   auto trace = [&](const Eigen::Vector2d& start, const Eigen::Vector2d& first, double max_len,

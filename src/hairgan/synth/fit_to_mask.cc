@@ -62,9 +62,9 @@ FitStats FitStrandsToMask(const FitOptions& options, const Maps& maps, const Bus
     return std::min(bins - 1, static_cast<int>(std::floor((a + kPi) / (2 * kPi) * bins)));
   };
   auto on_bust = [&](const Eigen::Vector2d& xy) {
-    const Eigen::Vector2d q = camera.PointToPixel({xy.x(), xy.y(), 0.0});
-    const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
-    return u >= 0 && v >= 0 && u < s && v < s && maps.at(3, v, u) > 0;
+    int u, v;
+    return synth_internal::PixelOf(camera, s, {xy.x(), xy.y(), 0.0}, &u, &v) &&
+           maps.at(3, v, u) > 0;
   };
 
   // r_mask: farthest mask pixel per direction.
@@ -88,9 +88,8 @@ FitStats FitStrandsToMask(const FitOptions& options, const Maps& maps, const Bus
   // r_hair: farthest strand point seen.
   for (const Strand& strand : hair->strands)
     for (const Eigen::Vector3f& p : strand) {
-      const Eigen::Vector2d q = camera.PointToPixel(p.cast<double>());
-      const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
-      if (u < 0 || v < 0 || u >= s || v >= s) continue;
+      int u, v;
+      if (!synth_internal::PixelOf(camera, s, p.cast<double>(), &u, &v)) continue;
       if (synth_internal::HiddenByBust(maps, u, v, p.z(), 0.002)) continue;
       const Eigen::Vector2d d = Eigen::Vector2d(p.x(), p.y()) - c;
       double& r = r_hair[bin_of(d)];

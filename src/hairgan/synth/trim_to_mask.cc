@@ -45,9 +45,9 @@ TrimStats TrimStrandsToMask(const TrimOptions& options, const Maps& maps, HairMo
     }
   const ImageCamera camera(s);
   auto seen_outside = [&](const Eigen::Vector3f& p) {
-    const Eigen::Vector2d q = camera.PointToPixel(p.cast<double>());
-    const int u = static_cast<int>(std::floor(q.x())), v = static_cast<int>(std::floor(q.y()));
-    if (u < 0 || v < 0 || u >= s || v >= s) return true;  // outside the picture: not in the photo
+    int u, v;
+    if (!synth_internal::PixelOf(camera, s, p.cast<double>(), &u, &v))
+      return true;  // outside the picture: not in the photo
     if (synth_internal::HiddenByBust(maps, u, v, p.z(), options.depth_epsilon)) return false;
     return !mask[static_cast<size_t>(v) * s + u];
   };

@@ -127,9 +127,6 @@ PhotoResult PhotoResultFromSample(const Maps& x, const Eigen::Vector3d& rotation
   return r;
 }
 
-// How views.png and the metrics' front and back renders are drawn: `size` pixels, the turned bust
-// drawn, the strands in the photo's hair colour (MedianMaskedColor; RenderOptions' brown when the
-// mask is empty).
 std::optional<Eigen::Vector3f> PhotoHairColor(const PhotoResult& photo) {
   if (photo.coverage.empty()) return MedianMaskedColor(photo.aligned, photo.mask);
   std::vector<uint8_t> seen = photo.mask;
@@ -138,6 +135,8 @@ std::optional<Eigen::Vector3f> PhotoHairColor(const PhotoResult& photo) {
   return MedianMaskedColor(photo.aligned, seen);
 }
 
+// How views.png and the metrics' front and back renders are drawn: `size` pixels, the turned bust
+// drawn, the strands in the photo's hair colour (PhotoHairColor; RenderOptions' brown without).
 RenderOptions PreviewRenderOptions(const Reconstruction& r, int size) {
   RenderOptions ro;
   ro.size = size;

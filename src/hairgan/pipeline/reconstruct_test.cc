@@ -168,7 +168,7 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
   EXPECT_EQ(ReadVolumeNpy((out / "volume.npy").string()).VoxelCount(), r.volume.VoxelCount());
   // The hair colour of the portrait (RenderOptions' brown, shaded) is measured inside the mask:
   // brown (red > green > blue) in the report, and the page embeds the aligned photo.
-  const auto color = MedianMaskedColor(r.photo.aligned, r.photo.mask);
+  const auto color = PhotoHairColor(r.photo);
   ASSERT_TRUE(color.has_value());
   EXPECT_GT(color->x(), color->y());
   EXPECT_GT(color->y(), color->z());
@@ -189,6 +189,30 @@ TEST(Reconstruct, EndToEndOnARenderedPortraitAtTiny) {
   // Nothing but the output folder itself was left beside it.
   for (const auto& entry : fs::directory_iterator(w.dir))
     EXPECT_EQ(entry.path().filename().string().find(".out.partial"), std::string::npos);
+}
+
+// The hair colour is measured over the mask's pixels inside the photo only: a mask continued
+// past the photo's edge (hair_mask.h outside_band_m) lies over black there.
+TEST(PhotoHairColor, OnlyThePhotosPixelsCount) {
+  PhotoResult photo{Bust::Procedural()};
+  photo.aligned = Image(4, 4, 3, 0.0f);  // black, as outside the photo
+  photo.mask.assign(16, 1);
+  photo.coverage.assign(16, 0);
+  for (int i = 0; i < 4; ++i) {  // the top row lies in the photo: brown hair
+    photo.coverage[i] = 1;
+    photo.aligned.at(i, 0, 0) = 0.5f, photo.aligned.at(i, 0, 1) = 0.3f,
+                           photo.aligned.at(i, 0, 2) = 0.2f;
+  }
+  const auto brown = PhotoHairColor(photo);
+  ASSERT_TRUE(brown.has_value());
+  EXPECT_FLOAT_EQ(brown->x(), 0.5f);
+  EXPECT_FLOAT_EQ(brown->z(), 0.2f);
+  // Without coverage (maps from a sample) the whole mask counts: 12 black pixels of 16.
+  photo.coverage.clear();
+  EXPECT_FLOAT_EQ(PhotoHairColor(photo)->x(), 0.0f);
+  // No mask pixel in the photo: no colour.
+  photo.coverage.assign(16, 0);
+  EXPECT_FALSE(PhotoHairColor(photo).has_value());
 }
 
 // A photo is oriented the way the model's training data were: the recipe in the model's meta

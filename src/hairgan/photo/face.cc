@@ -20,6 +20,8 @@ namespace {
 // face width the landmarks are fitted at (at least).
 constexpr double kDetectorFaceSide = 80;
 constexpr double kLandmarkFaceSide = 80;
+// A detection counts as a face when its score is at least this fraction of the best one's.
+constexpr double kSureScore = 0.5;
 
 struct DlibModels {
   std::mutex mutex;
@@ -55,20 +57,33 @@ std::shared_ptr<const dlib::shape_predictor> LoadPredictor(const std::string& pa
   return predictor;
 }
 
-std::vector<dlib::rectangle> Detect(const dlib::array2d<unsigned char>& grey, int upsample) {
+// Faces found by dlib's detector with their scores (the SVM's margin: > 0 = a face, larger =
+// surer), boxes in `grey`'s pixels.
+struct ScoredFace {
+  double score = 0;
+  dlib::rectangle box;
+};
+
+std::vector<ScoredFace> Detect(const dlib::array2d<unsigned char>& grey, int upsample) {
   DlibModels& m = Models();
   std::lock_guard<std::mutex> lock(m.mutex);
   if (!m.detector)
     m.detector = std::make_unique<dlib::frontal_face_detector>(dlib::get_frontal_face_detector());
-  if (upsample == 0) return (*m.detector)(grey);
-  dlib::array2d<unsigned char> up;
-  dlib::assign_image(up, grey);
-  for (int i = 0; i < upsample; ++i) dlib::pyramid_up(up);
-  std::vector<dlib::rectangle> faces = (*m.detector)(up);
+  std::vector<std::pair<double, dlib::rectangle>> found;
+  if (upsample == 0) {
+    (*m.detector)(grey, found);
+  } else {
+    dlib::array2d<unsigned char> up;
+    dlib::assign_image(up, grey);
+    for (int i = 0; i < upsample; ++i) dlib::pyramid_up(up);
+    (*m.detector)(up, found);
+  }
   const double f = std::pow(2.0, -upsample);
-  for (dlib::rectangle& r : faces)
-    r = dlib::rectangle(std::lround(r.left() * f), std::lround(r.top() * f),
-                        std::lround(r.right() * f), std::lround(r.bottom() * f));
+  std::vector<ScoredFace> faces;
+  for (const auto& [score, r] : found)
+    faces.push_back(
+        {score, dlib::rectangle(std::lround(r.left() * f), std::lround(r.top() * f),
+                                std::lround(r.right() * f), std::lround(r.bottom() * f))});
   return faces;
 }
 
@@ -155,25 +170,33 @@ FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
   const int longer = std::max(photo.width, photo.height);
   const double scale = std::min(1.0, static_cast<double>(options.detection_max_side) / longer);
   const dlib::array2d<unsigned char> small = GreyImage(photo, scale);
-  std::vector<dlib::rectangle> faces = Detect(small, options.upsample);
+  std::vector<ScoredFace> faces = Detect(small, options.upsample);
   // Small faces: while none is found or the largest is under the size the detector finds
   // without up-sampling, detect again on the photo doubled (up to 2 steps in all), as long as a
   // doubling still reaches faces that min_face_side accepts.
-  auto largest_width = [&](const std::vector<dlib::rectangle>& found) {
+  auto largest_width = [&](const std::vector<ScoredFace>& found) {
     double widest = 0;
-    for (const dlib::rectangle& r : found) widest = std::max(widest, (r.width() + 1.0) / scale);
+    for (const ScoredFace& f : found) widest = std::max(widest, (f.box.width() + 1.0) / scale);
     return widest;
   };
   for (int up = options.upsample;
        up < 2 && kDetectorFaceSide / std::pow(2.0, up) / scale > options.min_face_side &&
        largest_width(faces) < kDetectorFaceSide / scale;) {
-    std::vector<dlib::rectangle> more = Detect(small, ++up);
+    std::vector<ScoredFace> more = Detect(small, ++up);
     if (!more.empty()) faces = std::move(more);
   }
   if (faces.empty()) throw FaceNotFound("no face found in " + name);
-  const dlib::rectangle* largest = &faces[0];
-  for (const dlib::rectangle& r : faces)
-    if (r.area() > largest->area()) largest = &r;
+  // The faces the detector is sure of: a score of at least kSureScore of the best one's (a
+  // false detection on a pattern scores near the threshold 0: 0.06 on the example photo's suit,
+  // where her face scores 1.5). The largest of them is the person's.
+  double best = faces[0].score;
+  for (const ScoredFace& f : faces) best = std::max(best, f.score);
+  std::vector<const ScoredFace*> sure;
+  for (const ScoredFace& f : faces)
+    if (f.score >= kSureScore * best) sure.push_back(&f);
+  const dlib::rectangle* largest = &sure[0]->box;
+  for (const ScoredFace* f : sure)
+    if (f->box.area() > largest->area()) largest = &f->box;
 
   FaceDetection out;
   out.face_count = static_cast<int>(faces.size());
@@ -182,8 +205,8 @@ FaceDetection DetectFace(const FaceOptions& options, const Image& photo,
     return FaceBox{r.left() * inv, r.top() * inv, (r.right() + 1) * inv, (r.bottom() + 1) * inv};
   };
   out.box = box_of(*largest);
-  for (const dlib::rectangle& r : faces)
-    if (&r != largest) out.other_boxes.push_back(box_of(r));
+  for (const ScoredFace* f : sure)
+    if (&f->box != largest) out.other_boxes.push_back(box_of(f->box));
   if (out.box.Width() < options.min_face_side)
     throw InvalidArgument("no face found in " + name + " large enough: the largest face is " +
                           std::to_string(std::lround(out.box.Width())) + " pixels wide, at least " +

@@ -56,10 +56,12 @@ struct FaceBox {
   double Height() const { return bottom - top; }
 };
 
+// Which face is the person's: of the detections scoring at least half the best score (dlib's SVM
+// margin; a false detection on a pattern scores near 0 where faces score 1–2), the largest box.
 struct FaceDetection {
-  int face_count = 0;                      // faces the detector found (all sizes)
-  FaceBox box;                             // the largest face (by box area)
-  std::vector<FaceBox> other_boxes;        // the other faces found, photo pixels
+  int face_count = 0;                      // detections (all sizes and scores)
+  FaceBox box;                             // the person's face: the largest sure one (above)
+  std::vector<FaceBox> other_boxes;        // the other sure faces, photo pixels
   std::vector<Eigen::Vector2d> landmarks;  // its 68 landmarks, photo pixels, dlib order
 };
 

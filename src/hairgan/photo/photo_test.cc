@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -256,6 +257,22 @@ TEST(NearestFaceRegion, WeightedVoronoiOfTheFaceBoxes) {
   EXPECT_THROW(NearestFaceRegion(d, 0, 100), InvalidArgument);
 }
 
+TEST(DetectFace, TheFaceIsTheLargestSureDetectionNotAFalseOne) {
+  // The example photo twice side by side: dlib also reports a box on her suit, larger than her
+  // faces (105 px against 88 and 104) but scoring 0.06 against their 1.1–1.5.
+  cv::Mat one = cv::imread(kAstronaut), two;
+  cv::hconcat(one, one, two);
+  const std::string path = TempPath("two_full_astronauts.png");
+  cv::imwrite(path, two);
+  const FaceDetection face = DetectFace({}, ReadPhoto(path), path);
+  EXPECT_EQ(face.face_count, 3);
+  ASSERT_EQ(face.other_boxes.size(), 1u);  // the other face, not the suit
+  // The chosen box is a face: its eyes lie in the upper half of the box, in the top of the photo.
+  EXPECT_LT(face.box.top, 120);
+  EXPECT_LT(face.other_boxes[0].top, 120);
+  EXPECT_NEAR(std::abs(face.box.left - face.other_boxes[0].left), 512, 8);
+}
+
 TEST(DetectFace, TwoAstronautsSideBySideSplitTheMatteAtTheSeam) {
   // Her head (a 300 × 300 crop), twice.
   cv::Mat one = cv::imread(kAstronaut)(cv::Rect(80, 0, 300, 300)), two;
@@ -394,6 +411,9 @@ TEST(PhotoToMaps, HairCutByThePhotosTopEdgeGoesOnOverTheHead) {
   // The photo cropped through her crown (the top 70 rows cut off).
   const std::string path = TempPath("astronaut_cropped.png");
   cv::imwrite(path, cv::imread(kAstronaut)(cv::Rect(0, 70, 512, 442)));
+  // GrabCut draws from OpenCV's generator: both runs start from one state, so that the mask
+  // inside the photo can be compared pixel for pixel.
+  cv::setRNGSeed(1);
   const PhotoResult r = PhotoToMaps(PhotoOptions{}, path, TestBust());
   const auto [outside, above_eyes] = HairOutsideThePhoto(r);
   const size_t hair = static_cast<size_t>(Fraction(r.mask) * r.mask.size());
@@ -406,6 +426,7 @@ TEST(PhotoToMaps, HairCutByThePhotosTopEdgeGoesOnOverTheHead) {
   // Off: the mask stops at the photo's edge, the same inside it.
   PhotoOptions off;
   off.mask.outside_band_m = 0;
+  cv::setRNGSeed(1);
   const PhotoResult cut = PhotoToMaps(off, path, TestBust());
   EXPECT_EQ(HairOutsideThePhoto(cut).first, 0u);
   size_t differ = 0;

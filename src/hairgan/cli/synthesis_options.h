@@ -8,9 +8,9 @@
 
 namespace hairgan::cli {
 
-// --strands, --no-crown-cover, --root-emergence, --no-image-warp, --unsigned-roots, --no-deform,
-// --no-fit, --no-fill, --no-trim, --trim-tolerance. `options` must outlive the parse (it lives in
-// the command's shared arguments).
+// --strands, --no-crown-cover, --no-back-cover, --root-emergence, --no-image-warp,
+// --unsigned-roots, --no-deform, --no-fit, --no-fill, --no-trim, --trim-tolerance. `options` must
+// outlive the parse (it lives in the command's shared arguments).
 inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
   cmd->add_option("--strands", options->growth.strand_count, "Scalp roots to grow")
       ->capture_default_str();
@@ -18,6 +18,10 @@ inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
       "--no-crown-cover", [options](int64_t) { options->crown.enabled = false; },
       "Do not give hair to the scalp that hair surrounds but the volume leaves bare (a parting "
       "or whorl the network predicts weakly)");
+  cmd->add_flag(
+      "--no-back-cover", [options](int64_t) { options->crown.cover_back = false; },
+      "Leave the back of the head, which the photo does not show, as the volume has it (by "
+      "default it gets hair when the volume covers the top of the head)");
   cmd->add_option("--root-emergence", options->growth.root_emergence_degrees,
                   "Angle between a strand and the scalp where it emerges, degrees (0, 90]; 90 = "
                   "along the scalp normal")

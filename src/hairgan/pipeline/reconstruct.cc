@@ -75,6 +75,7 @@ void SynthesizeReconstruction(const ReconstructOptions& options, const std::stri
   r.hair = std::move(synthesis.hair);
   r.growth = synthesis.stats;
   r.deform = synthesis.deform_stats;
+  r.scalp_cover = synthesis.crown_stats;
   CheckArgument(!r.hair.strands.empty(),
                 volume_name + " covers no part of the scalp: no strand could grow");
   r.timings.push_back({"synthesis", stopwatch.Seconds()});

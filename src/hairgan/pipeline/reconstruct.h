@@ -58,6 +58,7 @@ struct Reconstruction {
   HairModel hair;      // the strands: model space (turned-bust frame), metres, root first
   GrowthStats growth;  // synthesis statistics
   DeformStats deform;
+  CrownCoverStats scalp_cover;  // the crown and the hidden back covered (synth/crown_cover.h)
   std::vector<StageTime> timings;
 };
 
@@ -85,7 +86,8 @@ Reconstruction ReconstructFromVolume(const ReconstructOptions& options, PhotoRes
                                      Volume volume, const Preset& preset);
 
 // The synthesis step of both: r->volume, r->photo.x and r->photo.posed_bust → r->hair, r->growth,
-// r->deform and a "synthesis" timing. `volume_name` names the volume in error messages.
+// r->deform, r->scalp_cover and a "synthesis" timing. `volume_name` names the volume in error
+// messages.
 void SynthesizeReconstruction(const ReconstructOptions& options, const std::string& volume_name,
                               Reconstruction* r);
 

@@ -20,6 +20,10 @@ void CrownCoverOptions::Check() const {
                 "crown cover: layer_voxels must be in [0.5, 4]");
   CheckArgument(min_weak_norm >= 0 && min_weak_norm <= 0.5,
                 "crown cover: min_weak_norm must be in [0, 0.5]");
+  CheckArgument(back_normal_z >= -1 && back_normal_z <= 1,
+                "crown cover: back_normal_z must be in [-1, 1]");
+  CheckArgument(back_min_top_cover > 0 && back_min_top_cover <= 1,
+                "crown cover: back_min_top_cover must be in (0, 1]");
 }
 
 Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
@@ -80,11 +84,26 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
     enclosed[i] = gap < max_gap;
   });
 
-  // 3. A layer of unit vectors over the enclosed probes.
+  // 2b. The hidden back, when the top is covered.
+  constexpr double kTopNormalY = 0.7;
+  for (size_t i = 0; i < probes.size(); ++i)
+    if (probes[i].normal.y() >= kTopNormalY) {
+      ++st.top;
+      st.top_covered += covered[i];
+    }
+  if (options.cover_back && st.top > 0 &&
+      st.top_covered >= options.back_min_top_cover * static_cast<double>(st.top))
+    for (size_t i = 0; i < probes.size(); ++i)
+      if (!covered[i] && !enclosed[i] && probes[i].normal.z() < options.back_normal_z) {
+        enclosed[i] = 2;  // not counted in st.enclosed
+        ++st.back;
+      }
+
+  // 3. A layer of unit vectors over the enclosed (and hidden back) probes.
   const Eigen::Vector3d down(0, -1, 0);
   for (size_t i = 0; i < probes.size(); ++i) {
     if (!enclosed[i]) continue;
-    ++st.enclosed;
+    st.enclosed += enclosed[i] == 1;
     const ScalpPoint& r = probes[i];
     for (double t = 0.5; t <= options.layer_voxels + 1e-9; t += 0.5) {
       int d, h, w;

@@ -17,6 +17,13 @@
 //      unit vector: the volume's own weak vector there when it has one (‖v‖ ≥ `min_weak_norm`; at
 //      a parting it points to the stronger side), else the sign-aligned mean of the occupied
 //      neighbours (3 × 3 × 3), else the scalp tangent pointing down the head.
+// The back of the head is covered the same way (step 3) when the hair covers the top: the photo
+// does not show it, and the network, seeing short hair over the forehead, often leaves it bare
+// (a patch of hair on a bald head in the back view). A probe counts as hidden when its normal
+// points away from the camera (normal.z < `back_normal_z`; the camera looks along −z), and the
+// top is covered when at least `back_min_top_cover` of the probes whose normal points up
+// (normal.y ≥ 0.7) are. Then every uncovered hidden probe gets the layer. A head whose top is
+// bare (bald, or the hair under a cap) keeps its back as the volume has it.
 // Frame: model space, metres, y up; the volume is on the voxel grid of its size
 // (core/model_space.h) and in the frame of `bust` (the turned bust of a reconstruction).
 #pragma once
@@ -32,23 +39,29 @@ struct CrownCoverOptions {
   bool enabled = true;
   // Scalp probes, [100, 10⁶]; 0 = one per (half a voxel)² of scalp, at least 4000.
   int probe_count = 0;
-  double radius = 0.08;          // m, neighbourhood of covered probes, (0, 0.3]
-  double max_gap_degrees = 120;  // largest angular gap of an enclosed probe, (0, 180)
-  double layer_voxels = 1.5;     // thickness of the added layer, voxels, [0.5, 4]
-  double min_weak_norm = 0.1;    // a weaker vector is no direction, [0, 0.5]
-  uint64_t seed = 7;             // probe positions
-  void Check() const;            // throws InvalidArgument naming the field
+  double radius = 0.08;              // m, neighbourhood of covered probes, (0, 0.3]
+  double max_gap_degrees = 120;      // largest angular gap of an enclosed probe, (0, 180)
+  double layer_voxels = 1.5;         // thickness of the added layer, voxels, [0.5, 4]
+  double min_weak_norm = 0.1;        // a weaker vector is no direction, [0, 0.5]
+  bool cover_back = true;            // the hidden back of the head, when the top is covered
+  double back_normal_z = 0.0;        // a probe is hidden below this normal.z, [-1, 1]
+  double back_min_top_cover = 0.15;  // covered fraction of the top needed, (0, 1]
+  uint64_t seed = 7;                 // probe positions
+  void Check() const;                // throws InvalidArgument naming the field
 };
 
 struct CrownCoverStats {
   int64_t probes = 0;        // scalp probes
   int64_t covered = 0;       // of which the volume covered
   int64_t enclosed = 0;      // uncovered probes enclosed by covered ones (now covered)
+  int64_t top = 0;           // probes on the top of the head (normal.y ≥ 0.7)
+  int64_t top_covered = 0;   // of which the volume covered
+  int64_t back = 0;          // uncovered hidden probes given the layer (the top being covered)
   int64_t voxels_added = 0;  // empty voxels given a unit vector
 };
 
-// The volume with the crown covered (steps 1–3). `volume` must be [3, D, H, W] on a voxel grid
-// of the model box (CheckOrientationVolume). `stats` may be null.
+// The volume with the crown (and the hidden back) covered (steps 1–3). `volume` must be
+// [3, D, H, W] on a voxel grid of the model box (CheckOrientationVolume). `stats` may be null.
 Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
                   CrownCoverStats* stats = nullptr);
 

@@ -72,6 +72,62 @@ TEST(CrownCover, WeakCrownGetsItsRootsBack) {
   }
 }
 
+// Roots on the back of the head (behind the ears' plane, z < -0.03 m, below the top).
+int RootsAtTheBack(const HairModel& hair) {
+  int n = 0;
+  for (const Strand& s : hair.strands) n += s.size() >= 2 && s.front().z() < -0.03f;
+  return n;
+}
+
+TEST(CrownCover, HiddenBackGetsHairWhenTheTopHasIt) {
+  // The bob with everything behind z = -0.02 m removed: short hair seen from the front over a
+  // bald back, as the network predicts for short cuts. The back, which no photo shows, is covered;
+  // the same volume without its top (hair under a cap) keeps its back bare.
+  const WeakCrown x;
+  const VoxelGrid grid(GetPreset("cpu"));
+  Volume front = x.full, sides = x.full;
+  for (int d = 0; d < grid.depth(); ++d)
+    for (int h = 0; h < grid.height(); ++h)
+      for (int w = 0; w < grid.width(); ++w) {
+        const Eigen::Vector3d c = grid.VoxelCenter(d, h, w);
+        for (int k = 0; k < 3; ++k) {
+          if (c.z() < -0.02) front.at(k, d, h, w) = 0;
+          if (c.z() < -0.02 || c.y() > x.top.y() - 0.05) sides.at(k, d, h, w) = 0;
+        }
+      }
+  SynthesisOptions options;
+  options.growth.strand_count = 3000;
+  options.growth.points_per_strand = 30;
+  const SynthesisResult covered = SynthesizeHair(options, front, x.bust);
+  const CrownCoverStats& st = covered.crown_stats;
+  options.crown.cover_back = false;
+  const SynthesisResult bare = SynthesizeHair(options, front, x.bust);
+  const SynthesisResult full = SynthesizeHair(options, x.full, x.bust);
+  std::printf(
+      "front-only bob: top %lld probes, %lld covered; %lld hidden probes covered; roots at the "
+      "back: full %d, bare %d, covered %d; strands %zu (bare %zu)\n",
+      (long long)st.top, (long long)st.top_covered, (long long)st.back, RootsAtTheBack(full.hair),
+      RootsAtTheBack(bare.hair), RootsAtTheBack(covered.hair), covered.hair.strands.size(),
+      bare.hair.strands.size());
+  EXPECT_GT(st.top_covered, st.top / 2);
+  EXPECT_GT(st.back, st.probes / 5);
+  EXPECT_LT(RootsAtTheBack(bare.hair), RootsAtTheBack(full.hair) / 10);
+  EXPECT_GT(RootsAtTheBack(covered.hair), RootsAtTheBack(full.hair) / 3);
+  // The back adds roots instead of thinning the front: more strands than without it.
+  EXPECT_GT(covered.hair.strands.size(), bare.hair.strands.size() * 5 / 4);
+  for (const Strand& s : covered.hair.strands) {
+    ASSERT_TRUE(x.bust.OnScalp(s.front().cast<double>(), 1e-3));
+    for (const auto& p : s) ASSERT_GT(x.bust.SignedDistance(p.cast<double>()), -1e-4);
+  }
+  // A bare top (the hair under a cap): the back stays as it is.
+  CrownCoverStats cap;
+  CoverCrown({}, sides, x.bust, &cap);
+  std::printf("no top: %lld of %lld top probes covered, %lld hidden probes covered\n",
+              (long long)cap.top_covered, (long long)cap.top, (long long)cap.back);
+  EXPECT_LT(cap.top_covered, cap.top * 15 / 100);
+  EXPECT_EQ(cap.back, 0);
+}
+
 TEST(CrownCover, BareScalpAtAnOpenEdgeIsLeftAlone) {
   // Hair on the subject's right half only (x < 0): the bare left half is bare scalp with hair on
   // one side only, a hairline and not a hole, so it stays bare.
@@ -83,8 +139,11 @@ TEST(CrownCover, BareScalpAtAnOpenEdgeIsLeftAlone) {
       for (int w = 0; w < grid.width(); ++w)
         if (grid.VoxelCenter(d, h, w).x() > 0)
           for (int c = 0; c < 3; ++c) half.at(c, d, h, w) = 0;
+  // (The hidden back is a separate rule, HiddenBackGetsHairWhenTheTopHasIt; off here.)
+  CrownCoverOptions enclosed_only;
+  enclosed_only.cover_back = false;
   CrownCoverStats stats;
-  CoverCrown({}, half, x.bust, &stats);
+  CoverCrown(enclosed_only, half, x.bust, &stats);
   std::printf("half bob: %lld probes, %lld covered, %lld enclosed, %lld voxels added\n",
               (long long)stats.probes, (long long)stats.covered, (long long)stats.enclosed,
               (long long)stats.voxels_added);
@@ -98,6 +157,9 @@ TEST(CrownCover, BareScalpAtAnOpenEdgeIsLeftAlone) {
   EXPECT_EQ(CoverCrown(off, x.weak, x.bust).data, x.weak.data);
   CrownCoverOptions bad;
   bad.max_gap_degrees = 180;
+  EXPECT_THROW(CoverCrown(bad, x.weak, x.bust), InvalidArgument);
+  bad = {};
+  bad.back_min_top_cover = 0;
   EXPECT_THROW(CoverCrown(bad, x.weak, x.bust), InvalidArgument);
 }
 

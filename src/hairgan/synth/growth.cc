@@ -110,6 +110,8 @@ void GrowthOptions::Check() const {
   };
   CheckArgument(strand_count >= 1 && strand_count <= 1000000,
                 field("strand_count", strand_count) + " must be in [1, 1e6]");
+  CheckArgument(max_root_density >= 1 && max_root_density <= 100,
+                field("max_root_density", max_root_density) + " must be in [1, 100]");
   CheckArgument(step >= 0, field("step", step) + " must be >= 0 m");
   CheckArgument(integrator == 2 || integrator == 4,
                 field("integrator", integrator) + " must be 2 or 4");
@@ -273,7 +275,8 @@ HairModel GrowStrands(const GrowthOptions& options, const GrowthField& field,
   const int64_t probe_covered = std::count_if(probe.begin(), probe.end(), covered_root);
   HairModel model;
   if (probe_covered == 0) return model;
-  const double fraction = double(probe_covered) / probe_count;
+  const double fraction =
+      std::max(double(probe_covered) / probe_count, 1.0 / options.max_root_density);
   const int sample_count =
       static_cast<int>(std::min(4e6, std::ceil(options.strand_count / fraction)));
   std::vector<ScalpPoint> roots = bust.SampleScalp(sample_count, options.seed);

@@ -3,6 +3,9 @@
 //
 //   1. Roots: spread uniformly over the bust's scalp (Bust::SampleScalp); a root is kept where the
 //      rough shape covers the scalp (the shape is inside within 2 voxels along the scalp normal).
+//      strand_count roots are kept in all, unless the covered scalp is smaller than
+//      1 / max_root_density of the scalp: then the roots have max_root_density times the density
+//      of strand_count over the whole scalp.
 //   2. Tracing: fixed-step RK2 / RK4 along the field, the field sign-aligned with the strand's
 //      current direction (so noisy signs never make a strand turn back). Over the first
 //      `root_blend_length` the direction blends smoothly from the emergence direction (the field's
@@ -35,7 +38,11 @@
 namespace hairgan {
 
 struct GrowthOptions {
-  int strand_count = 10000;      // scalp roots to spread over the covered scalp, [1, 10⁶]
+  int strand_count = 10000;  // scalp roots to spread over the covered scalp, [1, 10⁶]
+  // ... but at most this many times as dense as strand_count spread over the whole scalp, [1,
+  // 100]: a volume covering a small patch (hair under a cap, a few locks) gets fewer roots, not
+  // a patch 30 times as dense, whose root sampling alone took 30 s.
+  double max_root_density = 4;
   double step = 0;               // m, integration step (> 0), 0 = half a voxel of the volume grid
   int integrator = 4;            // 2 (midpoint RK2) or 4 (classical RK4)
   double max_length = 1.0;       // m, strands stop at this length, (0, 3]

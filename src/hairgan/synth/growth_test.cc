@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "hairgan/bust/bust.h"
@@ -170,6 +171,41 @@ TEST(Growth, RootsTakeTheVolumesGrowthSign) {
   EXPECT_GT(unsigned_share, 0.1) << "the test field must be ambiguous for the normal";
 }
 
+TEST(Growth, ASmallPatchGetsRootsAtMostFourTimesAsDenseAsTheWholeScalp) {
+  // Hair on a patch of the scalp (a lock under a cap): strand_count roots there would be many
+  // times as dense as on a full head; max_root_density bounds it (4× the whole-scalp density).
+  const Preset& preset = GetPreset("cpu");
+  const Bust bust = Bust::Procedural();
+  const Eigen::Vector3d top(0, BustOptions{}.head_top_y, 0);
+  auto patch_volume = [&](double radius) {
+    return MakeVolume(
+        preset,
+        [&](const Eigen::Vector3d& p) {
+          const double sd = bust.SignedDistance(p);
+          return sd > 0 && sd < 0.03 && (p - top).norm() < radius;
+        },
+        [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, -1); });
+  };
+  GrowthOptions options;
+  options.strand_count = 2000;
+  options.fill_fraction = 0;
+  auto grow = [&](double radius, GrowthStats* st) {
+    const Volume v = patch_volume(radius);
+    const RoughShape shape = BuildRoughShape({}, v);
+    return GrowStrands(options, BuildGrowthField({}, v, shape), shape, bust, st);
+  };
+  GrowthStats small, large;
+  grow(0.04, &small);  // about 50 cm² of about 700 cm² of scalp
+  grow(0.12, &large);  // most of the upper head
+  std::printf("roots kept: small patch %lld of %lld sampled, large %lld of %lld\n",
+              (long long)small.roots_covered, (long long)small.roots_sampled,
+              (long long)large.roots_covered, (long long)large.roots_sampled);
+  EXPECT_EQ(small.roots_sampled, 4 * options.strand_count);
+  EXPECT_LT(small.roots_covered, options.strand_count / 2);
+  EXPECT_GT(small.roots_covered, 0);
+  EXPECT_NEAR(double(large.roots_covered), options.strand_count, 0.15 * options.strand_count);
+}
+
 TEST(Growth, ResampleKeepsEndsAndSpacesEvenly) {
   Strand s = {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(0.1f, 0, 0),
               Eigen::Vector3f(0.1f, 0.3f, 0)};
@@ -188,6 +224,9 @@ TEST(Growth, OptionsAreChecked) {
   EXPECT_THROW(o.Check(), InvalidArgument);
   o = {};
   o.min_length = 2;
+  EXPECT_THROW(o.Check(), InvalidArgument);
+  o = {};
+  o.max_root_density = 0.5;
   EXPECT_THROW(o.Check(), InvalidArgument);
   FieldOptions f;
   f.smoothing_iterations = -1;

@@ -122,8 +122,17 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   if (maps && options.image_warp.enabled)
     WarpFieldWithImageMap(options.image_warp, *maps, shape, &field);
   const double t_field = stopwatch.Lap();
+  // The hidden back adds roots rather than taking them from the hair the photo shows (growth
+  // spreads strand_count roots over the covered scalp): the count grows with the covered scalp,
+  // at most twice, so the front keeps its density and its silhouette.
+  GrowthOptions growth = options.growth;
+  if (crown_stats.back > 0) {
+    const double before = std::max<int64_t>(1, crown_stats.covered + crown_stats.enclosed);
+    const double factor = std::min(2.0, (before + crown_stats.back) / before);
+    growth.strand_count = static_cast<int>(std::min(1e6, std::round(growth.strand_count * factor)));
+  }
   GrowthStats stats;
-  HairModel hair = GrowStrands(options.growth, field, shape, bust, &stats);
+  HairModel hair = GrowStrands(growth, field, shape, bust, &stats);
   DeformStats deform_stats;
   if (maps && options.deform.enabled)
     deform_stats = DeformStrandsToImage(options.deform, *maps, shape, &bust, &hair);

@@ -1,8 +1,10 @@
 // The defects of real portraits, measured on the example photo with the shipped model: no bald
-// patch inside the hair (eval/hair_defects.h FindScalpHoles) and few strands standing up.
+// patch inside the hair (eval/hair_defects.h FindScalpHoles) and few strands standing up; and on
+// a short-haired man of the development set (opencv-doc, installed by setup), hair at the back.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "hairgan/core/threads.h"
@@ -53,6 +55,43 @@ TEST(Defects, ExamplePhotoHairStaysInsideTheMaskAndFillsIt) {
               m.image.precision, m.image.recall, m.image.silhouette_iou);
   EXPECT_GE(m.image.precision, 0.95);
   EXPECT_GE(m.image.recall, 0.9);
+}
+
+TEST(Defects, ShortHairSeenFromTheFrontHasABack) {
+  // 227943776_1.jpg (tests/data/hair_masks): short hair swept back. The shipped model's volume
+  // covers the top and front only; the back cover (synth/crown_cover.h) gives the back of the head,
+  // which the photo does not show, hair. Measured: 1,432 hidden probes covered (top cover 0.86);
+  // 3,557 of 16,630 strands root at the back below the crown (without the back cover 0 of 9,840).
+  const std::string photo = "/usr/share/doc/opencv-doc/opencv4/html/227943776_1.jpg";
+  ASSERT_TRUE(std::filesystem::exists(photo)) << photo << " missing: bash scripts/setup.sh";
+  SetThreadCount(0);
+  auto back_share = [&](bool cover_back, CrownCoverStats* stats) {
+    ReconstructOptions options;
+    options.synthesis.crown.cover_back = cover_back;
+    const Reconstruction r = Reconstruct(options, photo, Bust::Procedural());
+    *stats = r.scalp_cover;
+    // The back of the head below the crown: roots whose direction from the turned head's centre
+    // points away from the camera (z < -0.5) and not up (y < 0.3).
+    const Eigen::Vector3d centre = r.photo.posed_bust.HeadCenter();
+    int back = 0;
+    for (const Strand& s : r.hair.strands) {
+      const Eigen::Vector3d d = (s.front().cast<double>() - centre).normalized();
+      back += d.z() < -0.5 && d.y() < 0.3;
+    }
+    std::printf(
+        "227943776_1, back cover %s: %d of %zu strands root at the back below the crown; top cover "
+        "%.2f, %lld hidden probes covered\n",
+        cover_back ? "on" : "off", back, r.hair.strands.size(),
+        double(stats->top_covered) / std::max<int64_t>(1, stats->top), (long long)stats->back);
+    return double(back) / std::max<size_t>(1, r.hair.strands.size());
+  };
+  CrownCoverStats on, off;
+  const double with = back_share(true, &on), without = back_share(false, &off);
+  EXPECT_GT(on.top_covered, on.top / 2);
+  EXPECT_GT(on.back, on.probes / 5);
+  EXPECT_EQ(off.back, 0);
+  EXPECT_GT(with, 0.15);
+  EXPECT_LT(without, 0.02);
 }
 
 }  // namespace

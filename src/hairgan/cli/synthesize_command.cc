@@ -43,6 +43,11 @@ void RunSynthesize(SynthesizeArgs& args) {
       (long long)result.shape.OccupiedCount(), (long long)result.shape.removed_island_voxels(),
       (long long)result.shape.filled_hole_voxels(), (long long)s.uncovered_before_fill,
       (long long)s.uncovered_after_fill);
+  const CrownCoverStats& c = result.crown_stats;
+  std::printf(
+      "scalp cover: %lld of %lld probes covered by the volume; %lld enclosed and %lld on the "
+      "hidden back given hair\n",
+      (long long)c.covered, (long long)c.probes, (long long)c.enclosed, (long long)c.back);
   std::printf("time: shape %.2f s, field %.2f s, growth %.2f s\n", result.seconds_shape,
               result.seconds_field, result.seconds_growth);
 }

@@ -81,8 +81,8 @@ TEST(Defects, ShortHairSeenFromTheFrontHasABack) {
     std::printf(
         "227943776_1, back cover %s: %d of %zu strands root at the back below the crown; top cover "
         "%.2f, %lld hidden probes covered\n",
-        cover_back ? "on" : "off", back, r.hair.strands.size(),
-        double(stats->top_covered) / std::max<int64_t>(1, stats->top), (long long)stats->back);
+        cover_back ? "on" : "off", back, r.hair.strands.size(), stats->TopCoveredFraction(),
+        (long long)stats->back);
     return double(back) / std::max<size_t>(1, r.hair.strands.size());
   };
   CrownCoverStats on, off;

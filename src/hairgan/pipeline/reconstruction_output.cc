@@ -212,12 +212,11 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     report["warnings"] = r.photo.warnings;
     report["strands"] = StatsJson(r.hair);
     const CrownCoverStats& c = r.scalp_cover;
-    report["scalp_cover"] = {
-        {"probes", c.probes},
-        {"covered", c.covered},
-        {"enclosed", c.enclosed},
-        {"top_covered_fraction", double(c.top_covered) / std::max<int64_t>(1, c.top)},
-        {"back", c.back}};
+    report["scalp_cover"] = {{"probes", c.probes},
+                             {"covered", c.covered},
+                             {"enclosed", c.enclosed},
+                             {"top_covered_fraction", c.TopCoveredFraction()},
+                             {"back", c.back}};
     report["hair_color_srgb"] =
         hair_color ? nlohmann::json{hair_color->x(), hair_color->y(), hair_color->z()}
                    : nlohmann::json();

@@ -65,7 +65,9 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
   // 2. Enclosed probes: the largest angular gap of the covered neighbours in the tangent plane.
   const double radius2 = options.radius * options.radius;
   const double max_gap = options.max_gap_degrees * M_PI / 180;
-  std::vector<uint8_t> enclosed(probes.size(), 0);
+  // Why an uncovered probe gets the layer of step 3 (kNone: it does not).
+  enum Layer : uint8_t { kNone, kEnclosed, kHiddenBack };
+  std::vector<uint8_t> layer(probes.size(), kNone);
   ParallelFor(0, static_cast<int64_t>(probes.size()), [&](int64_t i) {
     if (covered[i]) return;
     const Eigen::Vector3d& p = probes[i].position;
@@ -81,7 +83,7 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
     std::sort(angles.begin(), angles.end());
     double gap = angles.front() + 2 * M_PI - angles.back();
     for (size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
-    enclosed[i] = gap < max_gap;
+    layer[i] = gap < max_gap ? kEnclosed : kNone;
   });
 
   // 2b. The hidden back, when the top is covered.
@@ -94,16 +96,16 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
   if (options.cover_back && st.top > 0 &&
       st.top_covered >= options.back_min_top_cover * static_cast<double>(st.top))
     for (size_t i = 0; i < probes.size(); ++i)
-      if (!covered[i] && !enclosed[i] && probes[i].normal.z() < options.back_normal_z) {
-        enclosed[i] = 2;  // not counted in st.enclosed
+      if (!covered[i] && layer[i] == kNone && probes[i].normal.z() < options.back_normal_z) {
+        layer[i] = kHiddenBack;
         ++st.back;
       }
 
   // 3. A layer of unit vectors over the enclosed (and hidden back) probes.
   const Eigen::Vector3d down(0, -1, 0);
   for (size_t i = 0; i < probes.size(); ++i) {
-    if (!enclosed[i]) continue;
-    st.enclosed += enclosed[i] == 1;
+    if (layer[i] == kNone) continue;
+    st.enclosed += layer[i] == kEnclosed;
     const ScalpPoint& r = probes[i];
     for (double t = 0.5; t <= options.layer_voxels + 1e-9; t += 0.5) {
       int d, h, w;

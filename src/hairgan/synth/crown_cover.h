@@ -28,6 +28,7 @@
 // (core/model_space.h) and in the frame of `bust` (the turned bust of a reconstruction).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "hairgan/bust/bust.h"
@@ -58,6 +59,7 @@ struct CrownCoverStats {
   int64_t top_covered = 0;   // of which the volume covered
   int64_t back = 0;          // uncovered hidden probes given the layer (the top being covered)
   int64_t voxels_added = 0;  // empty voxels given a unit vector
+  double TopCoveredFraction() const { return double(top_covered) / std::max<int64_t>(1, top); }
 };
 
 // The volume with the crown (and the hidden back) covered (steps 1–3). `volume` must be

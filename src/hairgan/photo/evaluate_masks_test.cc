@@ -16,6 +16,7 @@
 #include "hairgan/eval/reference_mask.h"
 #include "hairgan/io/png.h"
 #include "hairgan/photo/face.h"
+#include "hairgan/photo/person_matte.h"
 #include "hairgan/photo/read_photo.h"
 
 namespace hairgan {
@@ -255,6 +256,65 @@ TEST(DevelopmentSet, LongHairBelowTheChinKeptWhenItContinuesTheHair) {
   EXPECT_NEAR(standard.iou, off.iou, 1e-9);
   EXPECT_LT(none_below.recall, standard.recall - 0.02)
       << "recall " << none_below.recall << " vs " << standard.recall;
+}
+
+// A person small in a large photo: the astronaut shrunk to 0.45 (her face some 45 px wide) on a
+// 1024 × 768 grey canvas, against her reference moved with her. The selfie model sees the whole
+// photo as 256² input pixels, where her head is a dozen pixels: the matte is a blur and the mask
+// loses the hair (measured IoU 0.000 with face_crop_widths 0; 0.466 with the shrunk photo
+// resampled by PIL's Lanczos instead). Run on the square of 5 face widths around her face
+// (ComputeFaceMatte), it is as good as on the photo itself (0.938; the astronaut alone: 0.939).
+TEST(DevelopmentSet, SmallPersonInALargePhoto) {
+  const ReferenceMask reference = ReadReferenceMask(kMasks + "/astronaut.json");
+  const double scale = 0.45;
+  const int width = 1024, height = 768, left = 300, top = 150;
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("hairgan_small_person_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  cv::Mat photo = cv::imread(kAstronaut), small;
+  ASSERT_FALSE(photo.empty()) << kAstronaut;
+  cv::resize(photo, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  cv::Mat canvas(height, width, CV_8UC3, cv::Scalar(130, 110, 90));
+  small.copyTo(canvas(cv::Rect(left, top, small.cols, small.rows)));
+  const std::string photo_path = (dir / "small.png").string();
+  cv::imwrite(photo_path, canvas);
+  auto moved = [&](const Polygon2d& polygon) {
+    Polygon2d out;
+    for (const Eigen::Vector2d& p : polygon)
+      out.emplace_back(left + scale * p.x(), top + scale * p.y());
+    return out;
+  };
+  cv::Mat truth(height, width, CV_8U, cv::Scalar(0));
+  for (const Polygon2d& polygon : reference.hair) {
+    const std::vector<uint8_t> in = RasterizePolygon(moved(polygon), width, height);
+    for (int i = 0; i < width * height; ++i)
+      if (in[i]) truth.data[i] = 255;
+  }
+  for (const Polygon2d& polygon : reference.not_hair) {
+    const std::vector<uint8_t> in = RasterizePolygon(moved(polygon), width, height);
+    for (int i = 0; i < width * height; ++i)
+      if (in[i]) truth.data[i] = 0;
+  }
+  const std::string truth_path = (dir / "small_mask.png").string();
+  cv::imwrite(truth_path, truth);
+  const Bust bust = Bust::Procedural();
+  auto evaluate = [&](double crop_widths) {
+    EvaluateMasksOptions options;
+    options.photo.preset = "cpu";
+    options.photo.matte.face_crop_widths = crop_widths;
+    const MaskEvaluation e = EvaluateMask(options, photo_path, truth_path, bust);
+    EXPECT_TRUE(e.evaluated) << e.error;
+    return e.metrics;
+  };
+  const MaskMetrics around_face = evaluate(PersonMatteOptions().face_crop_widths);
+  const MaskMetrics whole_photo = evaluate(0);
+  std::printf("small astronaut: IoU %.3f (recall %.3f) around the face, %.3f (%.3f) whole photo\n",
+              around_face.iou, around_face.recall, whole_photo.iou, whole_photo.recall);
+  EXPECT_GT(around_face.reference_pixels, 1500);
+  EXPECT_GE(around_face.iou, 0.88);
+  EXPECT_GE(around_face.recall, 0.9);
+  EXPECT_LT(whole_photo.iou, 0.7);
+  fs::remove_all(dir);
 }
 
 // Small faces: facereg.jpg (200 × 200, a collage whose largest face dlib boxes at 63 px only on

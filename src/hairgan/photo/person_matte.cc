@@ -65,6 +65,12 @@ void PersonMatteOptions::Check() const {
                 "person matte pad_value must be in [0, 1], got " + std::to_string(pad_value));
   CheckArgument(threads >= 0,
                 "person matte threads must be ≥ 0 (0 = all), got " + std::to_string(threads));
+  CheckArgument(face_crop_widths >= 0 && face_crop_widths <= 20,
+                "person matte face_crop_widths must be in [0, 20] (0 = the whole photo), got " +
+                    std::to_string(face_crop_widths));
+  CheckArgument(
+      face_crop_above >= 0 && face_crop_above <= 1,
+      "person matte face_crop_above must be in [0, 1], got " + std::to_string(face_crop_above));
 }
 
 std::vector<std::string> PersonMatteModelCandidates() {
@@ -136,6 +142,51 @@ PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& r
   CheckArgument(dst.data == reinterpret_cast<uchar*>(out.probability.pixels.data()),
                 "ComputePersonMatte: warp did not write in place");
   for (float& p : out.probability.pixels) p = std::clamp(p, 0.0f, 1.0f);
+  return out;
+}
+
+MatteCrop FaceMatteCrop(const PersonMatteOptions& options, int photo_width, int photo_height,
+                        const std::vector<Eigen::Vector2d>& landmarks) {
+  options.Check();
+  CheckArgument(landmarks.size() == 68, "FaceMatteCrop: need the 68 face landmarks");
+  MatteCrop crop;
+  if (options.face_crop_widths == 0) return crop;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : landmarks) centre += p;
+  centre /= static_cast<double>(landmarks.size());
+  const double face_width = (landmarks[16] - landmarks[0]).norm();
+  const int size = static_cast<int>(std::ceil(options.face_crop_widths * face_width));
+  if (size <= 0 || size >= std::max(photo_width, photo_height)) return crop;
+  crop.size = size;
+  crop.x = static_cast<int>(std::lround(centre.x() - 0.5 * size));
+  crop.y = static_cast<int>(std::lround(centre.y() - options.face_crop_above * size));
+  return crop;
+}
+
+PersonMatte ComputeFaceMatte(const PersonMatteOptions& options, const Image& rgb_photo,
+                             const std::vector<Eigen::Vector2d>& landmarks) {
+  const MatteCrop crop = FaceMatteCrop(options, rgb_photo.width, rgb_photo.height, landmarks);
+  if (crop.size == 0) return ComputePersonMatte(options, rgb_photo);
+  CheckArgument(
+      rgb_photo.channels == 3 &&
+          rgb_photo.pixels.size() == static_cast<size_t>(rgb_photo.width) * rgb_photo.height * 3,
+      "ComputeFaceMatte: the photo must be a non-empty RGB image");
+  // The part of the square inside the photo, in photo pixels.
+  const int u0 = std::max(crop.x, 0), v0 = std::max(crop.y, 0);
+  const int u1 = std::min(crop.x + crop.size, rgb_photo.width);
+  const int v1 = std::min(crop.y + crop.size, rgb_photo.height);
+  Image square(crop.size, crop.size, 3, static_cast<float>(options.pad_value));
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u)
+      for (int c = 0; c < 3; ++c) square.at(u - crop.x, v - crop.y, c) = rgb_photo.at(u, v, c);
+  PersonMatte inner = ComputePersonMatte(options, square);
+  PersonMatte out = inner;
+  out.probability = Image(rgb_photo.width, rgb_photo.height, 1, 0.0f);
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u)
+      out.probability.at(u, v, 0) = inner.probability.at(u - crop.x, v - crop.y, 0);
+  out.offset_x = inner.offset_x - inner.scale_x * crop.x;
+  out.offset_y = inner.offset_y - inner.scale_y * crop.y;
   return out;
 }
 

@@ -17,6 +17,7 @@
 // its resolution is that of the 256² input (for a 1024 px photo one matte "pixel" is 4 photo px).
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct PersonMatteOptions {
   // region (1 s per matte against 0.03–0.08 s with one thread; docs/photo.md). Libtorch's count is
   // restored after the matte, so the other stages keep theirs.
   int threads = 1;
+  // ComputeFaceMatte's selfie framing: a square of face_crop_widths × the face's width (jaw
+  // landmarks 0–16) around the face, the face's centre face_crop_above of the square's side below
+  // its top edge. 0 = always the whole photo. (0, 20] and [0, 1].
+  double face_crop_widths = 5.0;
+  double face_crop_above = 0.4;
 
   void Check() const;  // throws InvalidArgument naming the field
 };
@@ -70,5 +76,24 @@ void LoadPersonMatteModel(const PersonMatteOptions& options);
 // if needed (LoadPersonMatteModel's errors); InvalidArgument for an empty or non-RGB image.
 // Threads: options.threads for the model; OpenCV's resizes use its own pool.
 PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& rgb_photo);
+
+// The square of photo pixels [x, x + size) × [y, y + size) that ComputeFaceMatte runs the model
+// on (it may reach outside the photo), or size 0 for the whole photo.
+struct MatteCrop {
+  int x = 0, y = 0, size = 0;
+};
+// The selfie-framed square around the face of `landmarks` (68, photo pixels): size 0 when it
+// would be as large as the photo's longer side or larger (the face already fills the photo as a
+// selfie's does), or when options.face_crop_widths is 0. InvalidArgument unless 68 landmarks.
+MatteCrop FaceMatteCrop(const PersonMatteOptions& options, int photo_width, int photo_height,
+                        const std::vector<Eigen::Vector2d>& landmarks);
+// The person matte of the person whose face has `landmarks`: computed on FaceMatteCrop's square
+// (the part outside the photo filled with pad_value; the probability is 0 outside the square),
+// or on the whole photo as ComputePersonMatte when that square is size 0. The model sees a small
+// face (a group photo, a full-length shot, a collage cell) as large as in the selfies it was made
+// for, instead of a few pixels of its 256² input. The returned mapping (scale, offset) is that of
+// photo pixels to the model's input.
+PersonMatte ComputeFaceMatte(const PersonMatteOptions& options, const Image& rgb_photo,
+                             const std::vector<Eigen::Vector2d>& landmarks);
 
 }  // namespace hairgan

@@ -122,6 +122,76 @@ void ExpectError(const std::function<void()>& body, const std::vector<std::strin
   }
 }
 
+// 68 landmarks of a face whose jaw ends (0, 16) lie `width` apart and whose mean is `centre`.
+std::vector<Eigen::Vector2d> FaceOf(const Eigen::Vector2d& centre, double width) {
+  std::vector<Eigen::Vector2d> l(68, centre);
+  l[0] = centre - Eigen::Vector2d(0.5 * width, 0);
+  l[16] = centre + Eigen::Vector2d(0.5 * width, 0);
+  return l;
+}
+
+// The selfie-framed square: 5 face widths, the face centred across and 0.4 of the side below the
+// top; none when it would not be smaller than the photo's longer side.
+TEST(PersonMatte, FaceCropFramesTheFaceAsASelfie) {
+  PersonMatteOptions options;
+  MatteCrop c = FaceMatteCrop(options, 1000, 800, FaceOf({400, 300}, 40));
+  EXPECT_EQ(c.size, 200);
+  EXPECT_EQ(c.x, 300);
+  EXPECT_EQ(c.y, 220);
+  c = FaceMatteCrop(options, 1000, 800, FaceOf({20, 10}, 40));  // reaches outside the photo
+  EXPECT_EQ(c.size, 200);
+  EXPECT_EQ(c.x, -80);
+  EXPECT_EQ(c.y, -70);
+  EXPECT_EQ(FaceMatteCrop(options, 1000, 800, FaceOf({400, 300}, 200)).size, 0);   // 1000 px
+  EXPECT_EQ(FaceMatteCrop(options, 300, 800, FaceOf({150, 300}, 150)).size, 750);  // < 800
+  options.face_crop_widths = 0;
+  EXPECT_EQ(FaceMatteCrop(options, 1000, 800, FaceOf({400, 300}, 40)).size, 0);
+  options.face_crop_widths = 25;
+  ExpectError<InvalidArgument>(
+      [&] {
+        FaceMatteCrop(options, 10, 10, FaceOf({5, 5}, 2));
+      },
+      {"face_crop_widths"});
+  ExpectError<InvalidArgument>([&] { FaceMatteCrop({}, 10, 10, {}); }, {"68 face landmarks"});
+}
+
+// ComputeFaceMatte runs the model on the square only: with the red-channel model the matte is
+// the photo's red inside the square (the square fills the model's input, so its pixels keep
+// their values), 0 outside it and outside the photo; the mapping is the square's.
+TEST(PersonMatte, FaceMatteIsTheSquaresMatteInThePhoto) {
+  PersonMatteOptions options;
+  options.model_path = WriteRedChannelModel("face", 64);
+  auto ramp = [](double u, double v) { return 0.2 + 0.001 * u + 0.0005 * v; };
+  const Image photo = RampPhoto(400, 300, ramp);
+  const std::vector<Eigen::Vector2d> face =
+      FaceOf({50, 150}, 24);  // square [−10, 110) × [102, 222)
+  const MatteCrop crop = FaceMatteCrop(options, 400, 300, face);
+  ASSERT_EQ(crop.size, 120);
+  ASSERT_EQ(crop.x, -10);
+  ASSERT_EQ(crop.y, 102);
+  const PersonMatte m = ComputeFaceMatte(options, photo, face);
+  ASSERT_EQ(m.probability.width, 400);
+  ASSERT_EQ(m.probability.height, 300);
+  EXPECT_NEAR(m.scale_x, 64.0 / 120, 1e-9);
+  EXPECT_NEAR(m.offset_x, 10 * 64.0 / 120, 1e-9);
+  EXPECT_NEAR(m.offset_y, -102 * 64.0 / 120, 1e-9);
+  double inside = 0, outside = 0;
+  for (int v = 0; v < 300; ++v)
+    for (int u = 0; u < 400; ++u) {
+      const bool in = u < 110 && v >= 102 && v < 222;
+      if (in && u >= 8 && u < 104 && v >= 108 && v < 216)  // two input pixels from its edges
+        inside = std::max(inside, std::abs(m.probability.at(u, v) - ramp(u + 0.5, v + 0.5)));
+      if (!in) outside = std::max(outside, static_cast<double>(m.probability.at(u, v)));
+    }
+  EXPECT_LE(inside, 2e-3);
+  EXPECT_EQ(outside, 0.0);
+  // A face that fills the photo: the whole photo's matte.
+  const std::vector<Eigen::Vector2d> big = FaceOf({200, 150}, 100);
+  const PersonMatte whole = ComputeFaceMatte(options, photo, big);
+  const PersonMatte direct = ComputePersonMatte(options, photo);
+  EXPECT_EQ(whole.probability.pixels, direct.probability.pixels);
+}
+
 TEST(PersonMatte, Errors) {
   const Image photo = RampPhoto(20, 20, [](double, double) { return 0.5; });
   PersonMatteOptions options;

@@ -88,7 +88,7 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   timer.Done("warp");
 #ifdef HAIRGAN_HAS_PERSON_MATTE
   if (use_matte) {
-    PersonMatte matte = ComputePersonMatte(options.matte, photo);
+    PersonMatte matte = ComputeFaceMatte(options.matte, photo, r.face.landmarks);
     // A group photo or a collage: the person is the part of the matte nearer this face than
     // any other (a neighbour's hair is not this person's).
     if (!r.face.other_boxes.empty()) {

@@ -39,7 +39,7 @@ struct PersonMatteOptions {
   int threads = 1;
   // ComputeFaceMatte's selfie framing: a square of face_crop_widths × the face's width (jaw
   // landmarks 0–16) around the face, the face's centre face_crop_above of the square's side below
-  // its top edge. 0 = always the whole photo. (0, 20] and [0, 1].
+  // its top edge. [0, 20] (0 = always the whole photo) and [0, 1].
   double face_crop_widths = 5.0;
   double face_crop_above = 0.4;
 

@@ -5,8 +5,9 @@
 //   landmarks ──AlignToBust──► s, t (for the image) and the head rotation r (for the bust)
 //   photo ──WarpToModelSpace(s, t)──► aligned S × S image (the model-space camera of the box)
 //   bust ──PoseBust(r) (bust/pose_bust.h: turned about the box centre)──► posed bust ──► depth
-//   photo ──ComputePersonMatte (MediaPipe selfie model)──∩ NearestFaceRegion (other faces found:
-//     a group photo, a collage)──WarpToModelSpace──► person matte
+//   photo, landmarks ──ComputeFaceMatte (MediaPipe selfie model on a selfie-framed square around
+//     the face, or the whole photo)──∩ NearestFaceRegion (other faces found: a group photo, a
+//     collage)──WarpToModelSpace──► person matte
 //   aligned image, person matte ──EstimateHairMask (hair_mask.h) or mask_path──► mask
 //   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──
 //     EncodeMaps(depth)──► X [4, S, S]

@@ -278,23 +278,16 @@ TEST(DevelopmentSet, SmallPersonInALargePhoto) {
   small.copyTo(canvas(cv::Rect(left, top, small.cols, small.rows)));
   const std::string photo_path = (dir / "small.png").string();
   cv::imwrite(photo_path, canvas);
-  auto moved = [&](const Polygon2d& polygon) {
-    Polygon2d out;
-    for (const Eigen::Vector2d& p : polygon)
-      out.emplace_back(left + scale * p.x(), top + scale * p.y());
-    return out;
-  };
-  cv::Mat truth(height, width, CV_8U, cv::Scalar(0));
-  for (const Polygon2d& polygon : reference.hair) {
-    const std::vector<uint8_t> in = RasterizePolygon(moved(polygon), width, height);
-    for (int i = 0; i < width * height; ++i)
-      if (in[i]) truth.data[i] = 255;
-  }
-  for (const Polygon2d& polygon : reference.not_hair) {
-    const std::vector<uint8_t> in = RasterizePolygon(moved(polygon), width, height);
-    for (int i = 0; i < width * height; ++i)
-      if (in[i]) truth.data[i] = 0;
-  }
+  // The reference moved with her, rasterised at the canvas's size.
+  ReferenceMask moved = reference;
+  moved.width = width;
+  moved.height = height;
+  for (std::vector<Polygon2d>* polygons : {&moved.hair, &moved.not_hair})
+    for (Polygon2d& polygon : *polygons)
+      for (Eigen::Vector2d& p : polygon) p = Eigen::Vector2d(left, top) + scale * p;
+  const std::vector<uint8_t> in = RasterizeReferenceMask(moved);
+  cv::Mat truth(height, width, CV_8U);
+  for (int i = 0; i < width * height; ++i) truth.data[i] = in[i] ? 255 : 0;
   const std::string truth_path = (dir / "small_mask.png").string();
   cv::imwrite(truth_path, truth);
   const Bust bust = Bust::Procedural();

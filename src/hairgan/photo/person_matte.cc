@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/shipped_files.h"
@@ -58,6 +59,13 @@ std::shared_ptr<const LoadedMatteModel> CachedModel(const std::string& path) {
   return model;
 }
 
+// Throws InvalidArgument, naming `caller`, unless `photo` is a non-empty RGB image.
+void CheckRgbPhoto(const Image& photo, const char* caller) {
+  CheckArgument(photo.width > 0 && photo.height > 0 && photo.channels == 3 &&
+                    photo.pixels.size() == static_cast<size_t>(photo.width) * photo.height * 3,
+                std::string(caller) + ": the photo must be a non-empty RGB image");
+}
+
 }  // namespace
 
 void PersonMatteOptions::Check() const {
@@ -92,10 +100,7 @@ void LoadPersonMatteModel(const PersonMatteOptions& options) {
 
 PersonMatte ComputePersonMatte(const PersonMatteOptions& options, const Image& rgb_photo) {
   options.Check();
-  CheckArgument(
-      rgb_photo.width > 0 && rgb_photo.height > 0 && rgb_photo.channels == 3 &&
-          rgb_photo.pixels.size() == static_cast<size_t>(rgb_photo.width) * rgb_photo.height * 3,
-      "ComputePersonMatte: the photo must be a non-empty RGB image");
+  CheckRgbPhoto(rgb_photo, "ComputePersonMatte");
   PersonMatte out;
   out.model_path = PersonMatteModelPath(options);
   const std::shared_ptr<const LoadedMatteModel> model = CachedModel(out.model_path);
@@ -167,24 +172,22 @@ PersonMatte ComputeFaceMatte(const PersonMatteOptions& options, const Image& rgb
                              const std::vector<Eigen::Vector2d>& landmarks) {
   const MatteCrop crop = FaceMatteCrop(options, rgb_photo.width, rgb_photo.height, landmarks);
   if (crop.size == 0) return ComputePersonMatte(options, rgb_photo);
-  CheckArgument(
-      rgb_photo.channels == 3 &&
-          rgb_photo.pixels.size() == static_cast<size_t>(rgb_photo.width) * rgb_photo.height * 3,
-      "ComputeFaceMatte: the photo must be a non-empty RGB image");
-  // The part of the square inside the photo, in photo pixels.
-  const int u0 = std::max(crop.x, 0), v0 = std::max(crop.y, 0);
-  const int u1 = std::min(crop.x + crop.size, rgb_photo.width);
-  const int v1 = std::min(crop.y + crop.size, rgb_photo.height);
+  CheckRgbPhoto(rgb_photo, "ComputeFaceMatte");
+  // The square and its part inside the photo, in photo pixels; square pixels = photo − corner.
+  const cv::Rect square_rect(crop.x, crop.y, crop.size, crop.size);
+  const cv::Rect inside = square_rect & cv::Rect(0, 0, rgb_photo.width, rgb_photo.height);
+  const cv::Rect in_square = inside - square_rect.tl();
   Image square(crop.size, crop.size, 3, static_cast<float>(options.pad_value));
-  for (int v = v0; v < v1; ++v)
-    for (int u = u0; u < u1; ++u)
-      for (int c = 0; c < 3; ++c) square.at(u - crop.x, v - crop.y, c) = rgb_photo.at(u, v, c);
-  PersonMatte inner = ComputePersonMatte(options, square);
+  cv::Mat(rgb_photo.height, rgb_photo.width, CV_32FC3,
+          const_cast<float*>(rgb_photo.pixels.data()))(inside)
+      .copyTo(cv::Mat(crop.size, crop.size, CV_32FC3, square.pixels.data())(in_square));
+  const PersonMatte inner = ComputePersonMatte(options, square);
   PersonMatte out = inner;
   out.probability = Image(rgb_photo.width, rgb_photo.height, 1, 0.0f);
-  for (int v = v0; v < v1; ++v)
-    for (int u = u0; u < u1; ++u)
-      out.probability.at(u, v, 0) = inner.probability.at(u - crop.x, v - crop.y, 0);
+  cv::Mat(crop.size, crop.size, CV_32F,
+          const_cast<float*>(inner.probability.pixels.data()))(in_square)
+      .copyTo(cv::Mat(rgb_photo.height, rgb_photo.width, CV_32F,
+                      out.probability.pixels.data())(inside));
   out.offset_x = inner.offset_x - inner.scale_x * crop.x;
   out.offset_y = inner.offset_y - inner.scale_y * crop.y;
   return out;

@@ -67,7 +67,7 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
   const double max_gap = options.max_gap_degrees * M_PI / 180;
   // Why an uncovered probe gets the layer of step 3 (kNone: it does not).
   enum Layer : uint8_t { kNone, kEnclosed, kHiddenBack };
-  std::vector<uint8_t> layer(probes.size(), kNone);
+  std::vector<Layer> layer(probes.size(), kNone);
   ParallelFor(0, static_cast<int64_t>(probes.size()), [&](int64_t i) {
     if (covered[i]) return;
     const Eigen::Vector3d& p = probes[i].position;

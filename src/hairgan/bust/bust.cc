@@ -50,6 +50,13 @@ void BustOptions::Check() const {
                 "BustOptions: need cut_y < shoulder_y - 0.03 < chin_y - 0.08 (got cut_y " +
                     std::to_string(cut_y) + ", shoulder_y " + std::to_string(shoulder_y) +
                     ", chin_y " + std::to_string(chin_y) + ")");
+  CheckArgument(cranium_width_scale > 0.8 && cranium_width_scale <= 1.0,
+                "BustOptions: cranium_width_scale must lie in (0.8, 1], got " +
+                    std::to_string(cranium_width_scale));
+  CheckArgument(cranium_narrow_bottom_y < cranium_narrow_top_y,
+                "BustOptions: need cranium_narrow_bottom_y < cranium_narrow_top_y (got " +
+                    std::to_string(cranium_narrow_bottom_y) + ", " +
+                    std::to_string(cranium_narrow_top_y) + ")");
   CheckArgument(mesh_resolution >= 0.001 && mesh_resolution <= 0.02,
                 "BustOptions: mesh_resolution must lie in [0.001, 0.02] m, got " +
                     std::to_string(mesh_resolution));
@@ -206,7 +213,9 @@ bool SameOptions(const BustOptions& a, const BustOptions& b) {
          a.head_half_width == b.head_half_width && a.nose_tip_z == b.nose_tip_z &&
          a.head_back_z == b.head_back_z && a.shoulder_half_width == b.shoulder_half_width &&
          a.shoulder_y == b.shoulder_y && a.cut_y == b.cut_y &&
-         a.mesh_resolution == b.mesh_resolution;
+         a.mesh_resolution == b.mesh_resolution && a.cranium_width_scale == b.cranium_width_scale &&
+         a.cranium_narrow_bottom_y == b.cranium_narrow_bottom_y &&
+         a.cranium_narrow_top_y == b.cranium_narrow_top_y;
 }
 
 std::shared_ptr<const Bust::Shape> BuildProcedural(const BustOptions& options) {

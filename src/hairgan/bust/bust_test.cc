@@ -586,6 +586,11 @@ TEST(BustOptions, Checked) {
   o = BustOptions{};
   o.mesh_resolution = 0;
   EXPECT_THROW(Bust::Procedural(o), InvalidArgument);
+  o = BustOptions{};
+  o.cranium_width_scale = 0.8;
+  EXPECT_THROW(o.Check(), InvalidArgument);
+  o.cranium_width_scale = 1.01;
+  EXPECT_THROW(o.Check(), InvalidArgument);
   EXPECT_THROW(BustDepthMap(Default(), 0), InvalidArgument);
 }
 
@@ -602,6 +607,41 @@ TEST(BustProcedural, SharedAndConfigurable) {
   EXPECT_FALSE(b.SharesShapeWith(a));
   EXPECT_NEAR(b.SignedDistance({0, 1.90, -0.008}), 0, 1.5e-3);
   EXPECT_NEAR(Hit(b, {0.6, 1.45, -0.025}, {-1, 0, 0}).x(), 0.25, 0.006);
+}
+
+TEST(BustProcedural, NarrowerCraniumKeepsTheFace) {
+  // cranium_width_scale narrows the cranium above the ears and nothing below them.
+  BustOptions o;
+  o.cranium_width_scale = 0.88;
+  o.mesh_resolution = 0.008;
+  const Bust b = Bust::Procedural(o);
+  const Bust& a = Default();
+  auto half_width = [](const Bust& bust, double y) {
+    double x = 0;
+    for (double z = -0.1; z <= 0.1; z += 0.002)
+      x = std::max(x, Hit(bust, {0.5, y, z}, {-1, 0, 0}).x());
+    return x;
+  };
+  for (double y : {1.81, 1.83, 1.85}) {
+    const double wa = half_width(a, y), wb = half_width(b, y);
+    EXPECT_NEAR(wb / wa, 0.88, 0.01) << "y = " << y;
+    EXPECT_NEAR(half_width(b, y), -Hit(b, {-0.5, y, -0.01}, {1, 0, 0}).x(), 0.01);  // symmetric
+  }
+  for (double y : {1.62, 1.68, 1.72, 1.75})  // jaw, cheeks, ears, eyes
+    EXPECT_NEAR(half_width(b, y), half_width(a, y), 2e-3) << "y = " << y;
+  EXPECT_NEAR(b.SignedDistance({0, 1.887, -0.008}), 0, 1.5e-3);  // the top stays
+  // The landmarks used for alignment (jaw, nose, eyes, mouth) keep their place; the brows (weight
+  // 0 in the alignment) move in by at most 3 mm.
+  const std::vector<Vector3d> la = a.Landmarks(), lb = b.Landmarks();
+  for (int i = 0; i < 68; ++i)
+    EXPECT_LT((la[i] - lb[i]).norm(), i >= 17 && i <= 26 ? 3e-3 : 1e-3) << "landmark " << i;
+  // A distance near the narrowed surface is still a distance, and roots lie on it.
+  for (const ScalpPoint& s : b.SampleScalp(200, 5)) {
+    EXPECT_NEAR(b.SignedDistance(s.position), 0, 5e-4);
+    EXPECT_NEAR(b.SignedDistance(s.position + 0.003 * s.normal), 0.003, 6e-4);
+  }
+  EXPECT_LT(b.ScalpArea(), a.ScalpArea());
+  EXPECT_GT(b.ScalpArea(), 0.9 * a.ScalpArea());
 }
 
 }  // namespace

@@ -189,11 +189,35 @@ ProceduralSdf::ProceduralSdf(const BustOptions& options) : o_(options) {
   body_top_ = o_.chin_y + 0.0715 + 0.07;  // above the neck cone's top cap
 }
 
+double ProceduralSdf::CraniumScale(double y_ref, double* slope) const {
+  const double k = o_.cranium_width_scale;
+  const double h = o_.cranium_narrow_top_y - o_.cranium_narrow_bottom_y;
+  const double t = std::clamp((y_ref - o_.cranium_narrow_bottom_y) / h, 0.0, 1.0);
+  if (slope) *slope = (k - 1) * 6 * t * (1 - t) / h;
+  return 1 + (k - 1) * t * t * (3 - 2 * t);
+}
+
+double ProceduralSdf::DistanceScale(const Vector3d& q) const {
+  if (o_.cranium_width_scale == 1.0) return min_scale_;
+  // The reference point of p is q = (x / k(y), y, z): its Jacobian [[1/k, −x·k'/k²], [0, 1]] in
+  // (x, y) stretches distances by at most its spectral norm, so the reference distance divided by
+  // it is a distance in model space to first order (exact where k is constant).
+  double slope = 0;
+  const double k = CraniumScale(q.y(), &slope);
+  const double a = 1 / k, b = std::abs(q.x() * slope / k);  // q.x = x / k: x·k'/k² = q.x·k'/k
+  const double tr = a * a + b * b + 1;
+  const double norm = std::sqrt(0.5 * (tr + std::sqrt(std::max(tr * tr - 4 * a * a, 0.0))));
+  return min_scale_ / norm;
+}
+
 Vector3d ProceduralSdf::FromReference(const Vector3d& q) const {
-  return anchor_ + scale_.cwiseProduct(q - anchor_ref_);
+  const Vector3d w(q.x() * CraniumScale(q.y()), q.y(), q.z());
+  return anchor_ + scale_.cwiseProduct(w - anchor_ref_);
 }
 Vector3d ProceduralSdf::ToReference(const Vector3d& p) const {
-  return anchor_ref_ + (p - anchor_).cwiseQuotient(scale_);
+  Vector3d q = anchor_ref_ + (p - anchor_).cwiseQuotient(scale_);
+  q.x() /= CraniumScale(q.y());
+  return q;
 }
 
 // The primitives were fitted (least squares of the distance, Levenberg–Marquardt) to 238 vertices
@@ -274,24 +298,26 @@ double ProceduralSdf::Distance(const Vector3d& p) const {
   const double cut = o_.cut_y - p.y();
   const double body_bound = p.y() - body_top_;
   if (body_bound > 0.03) {
-    const double head = HeadReference(ToReference(p), true, nullptr) * min_scale_;
+    const Vector3d q = ToReference(p);
+    const double head = HeadReference(q, true, nullptr) * DistanceScale(q);
     if (body_bound > head + 0.03) return head;
     return Smin(head, Body(p), 0.025);
   }
   const double body = Body(p);
   const double head_bound = (p - head_bound_centre_).norm() - head_bound_radius_;
   if (head_bound > std::max(body, cut) + 0.03) return std::max(body, cut);
-  return std::max(Smin(HeadReference(ToReference(p), true, nullptr) * min_scale_, body, 0.025),
-                  cut);
+  const Vector3d q = ToReference(p);
+  return std::max(Smin(HeadReference(q, true, nullptr) * DistanceScale(q), body, 0.025), cut);
 }
 
 double ProceduralSdf::FaceDistance(const Vector3d& p) const {
-  return HeadReference(ToReference(p), false, nullptr) * min_scale_;
+  const Vector3d q = ToReference(p);
+  return HeadReference(q, false, nullptr) * DistanceScale(q);
 }
 
 double ProceduralSdf::EarDistance(const Vector3d& p) const {
   const Vector3d q = ToReference(p);
-  return EarReference(Vector3d(std::abs(q.x()), q.y(), q.z())) * min_scale_;
+  return EarReference(Vector3d(std::abs(q.x()), q.y(), q.z())) * DistanceScale(q);
 }
 
 Vector3d ProceduralSdf::HeadCenter() const { return FromReference(kRefHeadCenter); }

@@ -2,10 +2,11 @@
 //
 // The surface is a smooth union of analytic primitives (ellipsoids, capsules, cones, a rounded
 // box) laid out on a reference head (the defaults of BustOptions) and mapped onto the requested
-// proportions by a per-axis affine map of the head; the body follows the shoulder options and is
-// cut by the plane y = cut_y. Values are exact for single primitives and a close (slightly
-// conservative) estimate in the blends. Model space, metres, the face looks along +z; the subject's
-// right side is −x.
+// proportions by a per-axis affine map of the head, after an x scale of the cranium above the ears
+// that varies with the height (BustOptions::cranium_width_scale); the body follows the shoulder
+// options and is cut by the plane y = cut_y. Values are exact for single primitives and a close
+// (slightly conservative) estimate in the blends. Model space, metres, the face looks along +z; the
+// subject's right side is −x.
 #pragma once
 
 #include <Eigen/Core>
@@ -44,6 +45,11 @@ class ProceduralSdf {
 
  private:
   double HeadReference(const Eigen::Vector3d& q, bool ears, bool* near_ear) const;
+  // The cranium's x scale k at a reference height (BustOptions::cranium_width_scale), and dk/dy.
+  double CraniumScale(double y_ref, double* slope = nullptr) const;
+  // Reference-head distance → model-space distance at reference point q: min_scale_ over the
+  // stretch of the cranium's narrowing there.
+  double DistanceScale(const Eigen::Vector3d& q) const;
   double Body(const Eigen::Vector3d& p) const;
 
   BustOptions o_;

@@ -1,5 +1,5 @@
-// Command-line options of a user's hair mask, shared by the commands that read photos
-// (photo, reconstruct).
+// Command-line options of the photo stage shared by the commands that read photos (photo,
+// reconstruct): a user's hair mask, the cranium fit.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -25,6 +25,15 @@ inline void AddUserMaskOptions(CLI::App* cmd, PhotoOptions* options) {
          "mask.png whose editor dropped hairgan's mark and whose photo is S x S itself")
       ->check(CLI::IsMember({"auto", "photo", "aligned"}))
       ->default_str("auto");
+}
+
+// --no-cranium-fit.
+inline void AddCraniumFitOption(CLI::App* cmd, PhotoOptions* options) {
+  cmd->add_flag_function(
+      "--no-cranium-fit", [options](int64_t) { options->cranium.enabled = false; },
+      "Keep the bust's cranium as wide as the USC head's; by default it is narrowed (down to 0.85) "
+      "where the head in the photo, hair included, leaves less than 8 mm of hair beside it above "
+      "the ears, so that short hair there is not trimmed away");
 }
 
 }  // namespace hairgan::cli

@@ -67,6 +67,7 @@ void AddPhotoCommand(CLI::App& app) {
   cmd->add_option("--preset", args->options.preset, "Size preset: paper (1024), cpu (512), tiny")
       ->default_val("cpu");
   AddUserMaskOptions(cmd, &args->options);
+  AddCraniumFitOption(cmd, &args->options);
   AddBustOption(cmd, &args->bust_obj);
   cmd->add_option("--predictor", args->options.face.predictor_path,
                   "dlib 68-landmark shape predictor file")

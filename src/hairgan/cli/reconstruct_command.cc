@@ -91,6 +91,7 @@ void AddReconstructCommand(CLI::App& app) {
                   "Generator model file (default: the shipped models/hairgan-cpu.pt, or "
                   "$HAIRGAN_MODEL)");
   AddUserMaskOptions(cmd, &o.photo);
+  AddCraniumFitOption(cmd, &o.photo);
   AddBustOption(cmd, &args->bust_obj);
   AddStrandFormatsOption(cmd, &args->formats);
   AddSynthesisOptions(cmd, &args->options.synthesis);

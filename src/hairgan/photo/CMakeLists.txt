@@ -2,6 +2,7 @@
 find_package(dlib REQUIRED)
 add_library(hairgan_photo
   align.cc
+  cranium_fit.cc
   evaluate_masks.cc
   face.cc
   growth_prior.cc
@@ -24,7 +25,7 @@ if(TARGET hairgan_net)
 endif()
 
 hairgan_add_test(hairgan_photo_test
-  SOURCES align_test.cc evaluate_masks_test.cc growth_prior_test.cc hair_mask_test.cc photo_files_test.cc photo_test.cc user_mask_test.cc
+  SOURCES align_test.cc cranium_fit_test.cc evaluate_masks_test.cc growth_prior_test.cc hair_mask_test.cc photo_files_test.cc photo_test.cc user_mask_test.cc
   LIBS hairgan_photo hairgan_io ${OpenCV_LIBS})
 if(TARGET hairgan_photo_test)
   target_compile_definitions(hairgan_photo_test PRIVATE

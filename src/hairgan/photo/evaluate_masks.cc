@@ -121,10 +121,12 @@ MaskEvaluation EvaluateMask(const EvaluateMasksOptions& options, const std::stri
   // GrabCut (the automatic mask) initialises its colour models with k-means on OpenCV's global
   // random generator, so without a fixed state a photo's mask would depend on what ran before it.
   cv::setRNGSeed(kEvaluationSeed);
+  PhotoOptions photo_options = options.photo;
+  photo_options.cranium.enabled = false;  // the bust the hair grows on is not measured here
   const Stopwatch stopwatch;
   std::optional<PhotoResult> r;
   try {
-    r.emplace(PhotoToMaps(options.photo, photo_path, bust));
+    r.emplace(PhotoToMaps(photo_options, photo_path, bust));
   } catch (const FaceNotFound& error) {
     e.error = error.what();
     return e;

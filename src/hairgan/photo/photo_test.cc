@@ -346,9 +346,54 @@ TEST(PhotoToMaps, AstronautAlignedOntoTheBust) {
   EXPECT_FALSE(r.alignment.clamped);
   EXPECT_LT(std::abs(r.alignment.pose.angle_y_deg), 30);
   // Timings of all stages are reported.
-  ASSERT_EQ(r.timings.size(), 12u);
+  ASSERT_EQ(r.timings.size(), 13u);
   EXPECT_EQ(r.timings.front().stage, "read");
-  EXPECT_EQ(r.timings.back().stage, "encode");
+  EXPECT_EQ(r.timings.back().stage, "cranium");
+}
+
+TEST(PhotoToMaps, CraniumFollowsTheHeadsWidth) {
+  // Her bob leaves far more than 8 mm of hair beside the bust's temples (measured 40 mm, the
+  // reach): the bust stays as given and the synthesis gets X itself.
+  const PhotoResult& bob = Astronaut();
+  EXPECT_EQ(bob.cranium.rows_measured, 9);
+  EXPECT_EQ(bob.cranium.scale, 1.0);
+  EXPECT_GT(bob.cranium.margin_right_m, 0.03);
+  EXPECT_GT(bob.cranium.margin_left_m, 0.03);
+  EXPECT_TRUE(bob.posed_bust.SharesShapeWith(TestBust()));
+  EXPECT_EQ(&bob.SynthesisMaps(), &bob.x);
+
+  // A hair mask no wider than the bust (the short hair of a narrow head): the cranium is narrowed
+  // by the 8 mm layer (about 0.92), the face stays, and the synthesis maps carry the fitted bust's
+  // depth while X keeps the bust the network was trained with.
+  const int s = bob.aligned.width;
+  Image mask(s, s, 1, 0.0f);
+  for (size_t i = 0; i < bob.bust_depth.size(); ++i) mask.pixels[i] = bob.bust_depth[i] > 0;
+  const std::string path = TempPath("mask_bust_outline.png");
+  WritePng(path, mask);
+  PhotoOptions options;
+  options.mask_path = path;
+  options.mask_space = MaskSpace::kAligned;
+  const PhotoResult r = PhotoToMaps(options, kAstronaut, TestBust());
+  EXPECT_GT(r.cranium.scale, 0.89);  // measured 0.910, 708 pixels bared
+  EXPECT_LT(r.cranium.scale, 0.94);
+  EXPECT_FALSE(r.posed_bust.SharesShapeWith(TestBust()));
+  for (int i : {30, 36, 45, 48, 54})
+    EXPECT_LT((r.posed_bust.Landmarks()[i] - bob.posed_bust.Landmarks()[i]).norm(), 1e-3) << i;
+  ASSERT_EQ(&r.SynthesisMaps(), &r.fitted_x);
+  const size_t n = r.bust_depth.size();
+  const std::vector<float> fitted = BustDepthMap(r.posed_bust, s);
+  size_t bared = 0;
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(r.fitted_x.data[3 * n + i], fitted[i]);
+    ASSERT_EQ(r.x.data[3 * n + i], r.bust_depth[i]);
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(r.fitted_x.data[c * n + i], r.x.data[c * n + i]);
+    bared += r.bust_depth[i] > 0 && fitted[i] == 0;
+  }
+  std::printf("cranium fitted to a mask as wide as the bust: scale %.3f, %zu pixels bared\n",
+              r.cranium.scale, bared);
+  // About 8 mm (5.6 px) on each side of the head, above the ears (a band of 60–70 px).
+  EXPECT_GT(bared, 400u);
+  EXPECT_LT(bared, 1400u);
 }
 
 TEST(PhotoToMaps, AstronautMaskCoversHairNotFace) {

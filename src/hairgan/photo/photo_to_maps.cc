@@ -45,6 +45,7 @@ void PhotoOptions::Check() const {
 #endif
   orient.Check();
   diffuse.Check();
+  cranium.Check();
   prior.Check();
 }
 
@@ -125,6 +126,19 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   timer.Done("directions");
   r.x = EncodeMaps(r.directions, r.mask, r.bust_depth);
   timer.Done("encode");
+  if (options.cranium.enabled && bust.SharesShapeWith(Bust::Procedural())) {
+    r.cranium =
+        FitCranium(options.cranium, r.posed_bust, r.bust_depth, r.person, r.mask, r.coverage);
+    if (r.cranium.scale < 1) {
+      BustOptions fitted;
+      fitted.cranium_width_scale = r.cranium.scale;
+      r.posed_bust = PoseBust(r.alignment.pose, Bust::Procedural(fitted));
+      r.fitted_x = r.x;
+      const std::vector<float> depth = BustDepthMap(r.posed_bust, s);
+      std::copy(depth.begin(), depth.end(), r.fitted_x.data.begin() + 3 * depth.size());
+    }
+  }
+  timer.Done("cranium");
   return r;
 }
 

@@ -11,6 +11,8 @@
 //   aligned image, person matte ──EstimateHairMask (hair_mask.h) or mask_path──► mask
 //   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──
 //     EncodeMaps(depth)──► X [4, S, S]
+//   person matte (or mask), posed bust ──FitCranium (cranium_fit.h; the procedural bust only)──►
+//     posed bust with a narrower cranium, SynthesisMaps() (X with its depth) for the synthesis
 // The orientation chain and its options are those of the training pairs (dataset/pairs.cc), so
 // photo X and training X are computed alike; only the ambiguity reference differs (the strand
 // directions there, the growth prior here). The training pairs draw 3 to 5 orientation
@@ -27,6 +29,7 @@
 #include "hairgan/orient/direction.h"
 #include "hairgan/orient/orientation.h"
 #include "hairgan/photo/align.h"
+#include "hairgan/photo/cranium_fit.h"
 #include "hairgan/photo/face.h"
 #include "hairgan/photo/growth_prior.h"
 #include "hairgan/photo/hair_mask.h"
@@ -57,6 +60,9 @@ struct PhotoOptions {
   OrientOptions orient;
   DiffuseOptions diffuse;
   GrowthPriorOptions prior;
+  // The procedural bust's cranium narrowed to the head's width in the photo (cranium_fit.h); a
+  // bust from a file is used as given.
+  CraniumFitOptions cranium;
 
   void Check() const;  // throws InvalidArgument naming the field
 };
@@ -82,14 +88,24 @@ struct PhotoResult {
   FaceDetection face;                              // in photo pixels
   std::vector<Eigen::Vector2d> aligned_landmarks;  // the 68 landmarks in model-image pixels at S
   Alignment alignment;                             // at size S
-  Bust posed_bust;                                 // the bust after the head rotation
-  std::vector<float> bust_depth;  // S·S depth map of the posed bust (= X channel 3)
-  DirectionField directions;      // directed, diffused (what X channels 0–2 encode)
+  // The bust after the head rotation, its cranium fitted to the photo (`cranium`): what the hair is
+  // grown on and shown with.
+  Bust posed_bust;
+  CraniumFit cranium;  // scale 1: the bust as given
+  // S·S depth map of the posed bust as given, before the cranium fit (= X channel 3: the network
+  // sees the bust it was trained with).
+  std::vector<float> bust_depth;
+  // X with channel 3 the fitted bust's depth map, for the synthesis (its trim tells the hair seen
+  // from the hair hidden by the bust the hair is grown on); empty when the cranium is as given.
+  Maps fitted_x;
+  const Maps& SynthesisMaps() const { return fitted_x.data.empty() ? x : fitted_x; }
+  DirectionField directions;  // directed, diffused (what X channels 0–2 encode)
   int photo_width = 0, photo_height = 0;
   // Seconds per stage, in pipeline order: read, models (the one-off dlib and person-matte model
   // loads, 0 once cached in the process), detect, align, warp, matte (the person matte of the
   // photo and its warp; 0 when not computed), depth, mask, orient,
-  // prior (growth prior field), directions (ambiguity + diffusion), encode.
+  // prior (growth prior field), directions (ambiguity + diffusion), encode, cranium (the fit and
+  // the fitted bust).
   std::vector<StageTime> timings;
 };
 

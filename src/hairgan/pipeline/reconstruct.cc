@@ -70,8 +70,8 @@ void SynthesizeReconstruction(const ReconstructOptions& options, const std::stri
                               Reconstruction* out) {
   Reconstruction& r = *out;
   const Stopwatch stopwatch;
-  SynthesisResult synthesis =
-      SynthesizeHair(options.synthesis, r.volume, r.photo.posed_bust, &r.photo.x, volume_name);
+  SynthesisResult synthesis = SynthesizeHair(options.synthesis, r.volume, r.photo.posed_bust,
+                                             &r.photo.SynthesisMaps(), volume_name);
   r.hair = std::move(synthesis.hair);
   r.growth = synthesis.stats;
   r.deform = synthesis.deform_stats;

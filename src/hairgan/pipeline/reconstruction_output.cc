@@ -210,6 +210,11 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
       return double(n) / std::max<size_t>(1, r.photo.mask.size());
     }();
     report["warnings"] = r.photo.warnings;
+    const CraniumFit& cranium = r.photo.cranium;
+    report["cranium"] = {{"width_scale", cranium.scale},
+                         {"rows_measured", cranium.rows_measured},
+                         {"margin_right_m", cranium.margin_right_m},
+                         {"margin_left_m", cranium.margin_left_m}};
     report["strands"] = StatsJson(r.hair);
     const CrownCoverStats& c = r.scalp_cover;
     report["scalp_cover"] = {{"probes", c.probes},

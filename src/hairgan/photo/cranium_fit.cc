@@ -1,0 +1,118 @@
+#include "hairgan/photo/cranium_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/core/model_space.h"
+
+namespace hairgan {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+void CraniumFitOptions::Check() const {
+  CheckArgument(hair_m >= 0 && hair_m <= 0.03,
+                "CraniumFitOptions: hair_m must lie in [0, 0.03] m, got " + std::to_string(hair_m));
+  CheckArgument(bottom_y < top_y, "CraniumFitOptions: need bottom_y < top_y");
+  CheckArgument(rows >= 1, "CraniumFitOptions: rows must be ≥ 1, got " + std::to_string(rows));
+  CheckArgument(
+      min_scale > 0.8 && min_scale <= 1,
+      "CraniumFitOptions: min_scale must lie in (0.8, 1], got " + std::to_string(min_scale));
+}
+
+namespace {
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Distances (pixels) along one side of a row, from the head's centre line outward.
+struct SideWalk {
+  bool measured = false;
+  double bust = 0;     // the last step inside the bust silhouette, contiguous from the centre
+  double outline = 0;  // the farthest step inside the outline within reach
+};
+
+}  // namespace
+
+CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
+                      const std::vector<float>& bust_depth, const Image& outline,
+                      const std::vector<uint8_t>& mask, const std::vector<uint8_t>& coverage) {
+  options.Check();
+  CraniumFit fit;
+  if (!options.enabled) return fit;
+  const int s = static_cast<int>(std::lround(std::sqrt(static_cast<double>(bust_depth.size()))));
+  const size_t n = static_cast<size_t>(s) * s;
+  CheckArgument(s >= 16 && bust_depth.size() == n, "FitCranium: bust depth map must be S × S");
+  const bool use_matte = !outline.pixels.empty();
+  CheckArgument(!use_matte || (outline.width == s && outline.height == s && outline.channels == 1),
+                "FitCranium: the outline must be S × S, 1 channel");
+  CheckArgument(use_matte || mask.size() == n, "FitCranium: the mask must be S·S");
+  CheckArgument(coverage.empty() || coverage.size() == n, "FitCranium: coverage must be S·S");
+
+  const ImageCamera camera(s);
+  const Eigen::Isometry3d& pose = posed_bust.pose();
+  // The head's horizontal in the image: the bust's x axis, projected.
+  const Vector2d across = ImageCamera::DirectionToImage(pose.linear() * Vector3d::UnitX());
+  if (across.norm() < 0.5) return fit;  // a head turned so far that its width is not seen
+  const Vector2d dir = across.normalized();
+  const double centre_z = (pose.inverse() * posed_bust.HeadCenter()).z();
+  const double step = 0.5;                                   // pixels
+  const double reach = 0.04 / camera.pixel_size();           // beyond the bust edge, pixels
+  const double hair = options.hair_m / camera.pixel_size();  // pixels
+  auto pixel = [&](const Vector2d& uv, size_t* index) {
+    const int u = static_cast<int>(std::floor(uv.x())), v = static_cast<int>(std::floor(uv.y()));
+    if (u < 0 || v < 0 || u >= s || v >= s) return false;
+    *index = static_cast<size_t>(v) * s + u;
+    return true;
+  };
+  auto walk = [&](const Vector2d& centre, double sign) {
+    SideWalk w;
+    size_t i = 0;
+    double t = 0;
+    while (pixel(centre + sign * t * dir, &i) && bust_depth[i] > 0) t += step;
+    if (t == 0) return w;
+    w.bust = t - step;
+    for (double u = 0; u <= w.bust + reach; u += step) {
+      if (!pixel(centre + sign * u * dir, &i)) return w;  // the band leaves the image
+      if (!coverage.empty() && !coverage[i] && u <= w.bust + hair) return w;
+      const bool in = use_matte ? outline.pixels[i] > 0.5f : mask[i] != 0;
+      if (in) w.outline = u;
+    }
+    w.measured = w.outline > 0;
+    return w;
+  };
+
+  std::vector<double> scales, right_margins, left_margins;
+  for (int k = 0; k < options.rows; ++k) {
+    const double y = options.rows == 1 ? 0.5 * (options.bottom_y + options.top_y)
+                                       : options.bottom_y + (options.top_y - options.bottom_y) * k /
+                                                                (options.rows - 1);
+    const Vector2d centre = camera.PointToPixel(pose * Vector3d(0, y, centre_z));
+    const SideWalk right = walk(centre, -1), left = walk(centre, +1);  // subject's right = −x
+    if (!right.measured && !left.measured) continue;
+    const double half = 0.5 * (right.bust + left.bust);
+    if (half <= 0) continue;
+    // A side not seen (outside the photo, nothing of the outline there) is taken to need what the
+    // other side needs.
+    double deficit_right = right.measured ? std::max(0.0, hair - (right.outline - right.bust)) : -1;
+    double deficit_left = left.measured ? std::max(0.0, hair - (left.outline - left.bust)) : -1;
+    if (deficit_right < 0) deficit_right = deficit_left;
+    if (deficit_left < 0) deficit_left = deficit_right;
+    scales.push_back(1 - 0.5 * (deficit_right + deficit_left) / half);
+    if (right.measured) right_margins.push_back((right.outline - right.bust) * camera.pixel_size());
+    if (left.measured) left_margins.push_back((left.outline - left.bust) * camera.pixel_size());
+  }
+  fit.rows_measured = static_cast<int>(scales.size());
+  if (scales.empty()) return fit;
+  fit.scale = std::clamp(Median(scales), options.min_scale, 1.0);
+  if (!right_margins.empty()) fit.margin_right_m = Median(right_margins);
+  if (!left_margins.empty()) fit.margin_left_m = Median(left_margins);
+  return fit;
+}
+
+}  // namespace hairgan

@@ -1,0 +1,56 @@
+// Fitting the bust's cranium to the width of the person's head in the photo.
+//
+// The procedural bust's cranium is the USC head's (203 mm wide without ears). Many people's heads,
+// hair included, are no wider than that at the temples once their faces are aligned onto the bust
+// (men with short hair above all): hair grown on the bust's sides there projects beside the head
+// in the photo, the trim (synth/trim_to_mask.h) cuts it, and the sides above the ears are bald.
+// So, on rows of the aligned image at the temples (heights `bottom_y`..`top_y` of the unposed
+// bust, above the ears), the outline of the head in the photo (the person matte, or the hair mask
+// where there is no matte) is compared with the posed bust's silhouette along the head's
+// horizontal: where it leaves less than `hair_m` of hair beside the bust, the cranium is narrowed
+// (BustOptions::cranium_width_scale) until it does, within [min_scale, 1]. The face, the landmarks
+// used for alignment and the ears keep their place (bust.h).
+//
+//   aligned outline (S × S) ─┐
+//   posed bust, its depth ───┴─► per row: margin = outline edge − bust edge (m), each side
+//                                ─► scale = median over rows of 1 − deficit / half-width
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hairgan/bust/bust.h"
+#include "hairgan/core/types.h"
+
+namespace hairgan {
+
+struct CraniumFitOptions {
+  bool enabled = true;
+  // The hair layer (m, in [0, 0.03]) the fitted cranium leaves beside its temples inside the
+  // outline: about the 1.5-voxel layer the crown cover lays on a bare scalp.
+  double hair_m = 0.008;
+  // Heights of the unposed bust (m) whose rows are measured: above the narrowing's ramp
+  // (BustOptions::cranium_narrow_top_y) and below the head's top, where the cranium is wide.
+  double bottom_y = 1.805, top_y = 1.845;
+  int rows = 9;             // rows measured between them, ≥ 1
+  double min_scale = 0.85;  // the narrowest cranium, in (0.8, 1]
+  void Check() const;       // throws InvalidArgument naming the field
+};
+
+struct CraniumFit {
+  double scale = 1;  // BustOptions::cranium_width_scale for the photo (1 = unchanged)
+  int rows_measured = 0;
+  // Medians over the measured rows of outline − bust edge (m, < 0: the bust sticks out), on the
+  // subject's right (image left) and left side; 0 when not measured.
+  double margin_right_m = 0, margin_left_m = 0;
+};
+
+// `posed_bust` is the aligned (procedural) bust and `bust_depth` its S × S depth map
+// (BustDepthMap); `outline` S × S in [0, 1] (the warped person matte; > ½ = the person) or, when
+// empty, `mask` (S·S, 1 = hair); `coverage` S·S, 1 inside the photo (a side whose band beyond the
+// bust is not all inside the photo is not measured). No measured row: scale 1.
+CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
+                      const std::vector<float>& bust_depth, const Image& outline,
+                      const std::vector<uint8_t>& mask, const std::vector<uint8_t>& coverage);
+
+}  // namespace hairgan

@@ -1,0 +1,108 @@
+#include "hairgan/photo/cranium_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "hairgan/core/errors.h"
+#include "hairgan/core/model_space.h"
+
+namespace hairgan {
+namespace {
+
+constexpr int kSize = 512;
+
+const Bust& Default() {
+  static const Bust bust = Bust::Procedural();
+  return bust;
+}
+
+const std::vector<float>& Depth() {
+  static const std::vector<float> depth = BustDepthMap(Default(), kSize);
+  return depth;
+}
+
+// The bust's front-view silhouette, each row's span widened by `grow_px` on both sides (narrowed
+// when negative), as a matte in [0, 1].
+Image Outline(int grow_px) {
+  Image out(kSize, kSize, 1);
+  for (int v = 0; v < kSize; ++v) {
+    int lo = kSize, hi = -1;
+    for (int u = 0; u < kSize; ++u)
+      if (Depth()[static_cast<size_t>(v) * kSize + u] > 0)
+        lo = std::min(lo, u), hi = std::max(hi, u);
+    for (int u = std::max(0, lo - grow_px); u <= std::min(kSize - 1, hi + grow_px); ++u)
+      out.at(u, v) = 1;
+  }
+  return out;
+}
+
+std::vector<uint8_t> ToMask(const Image& outline) {
+  std::vector<uint8_t> mask(outline.pixels.size());
+  for (size_t i = 0; i < mask.size(); ++i) mask[i] = outline.pixels[i] > 0.5f;
+  return mask;
+}
+
+TEST(CraniumFit, AWideOutlineKeepsTheCranium) {
+  const double px = ImageCamera(kSize).pixel_size();
+  const int grow = 14;  // ≈ 2 cm of hair beside the bust
+  const CraniumFit fit = FitCranium({}, Default(), Depth(), Outline(grow), {}, {});
+  EXPECT_EQ(fit.scale, 1.0);
+  EXPECT_EQ(fit.rows_measured, 9);
+  EXPECT_NEAR(fit.margin_right_m, grow * px, 1.5 * px);
+  EXPECT_NEAR(fit.margin_left_m, grow * px, 1.5 * px);
+}
+
+TEST(CraniumFit, AnOutlineAsWideAsTheBustNarrowsItByTheHairLayer) {
+  // The default bust is 0.203 m wide at the temples: 8 mm less on each side is a scale of about
+  // 1 − 0.008 / 0.1 = 0.92 (the rows' half-widths are 0.09–0.1 m); with the outline 3 mm inside the
+  // bust the deficit is 11 mm instead of 8.
+  const double px = ImageCamera(kSize).pixel_size();
+  const CraniumFit flush = FitCranium({}, Default(), Depth(), Outline(0), {}, {});
+  EXPECT_NEAR(flush.scale, 0.92, 0.01);
+  EXPECT_NEAR(flush.margin_left_m, 0, 1.5 * px);
+  const CraniumFit inside = FitCranium({}, Default(), Depth(), Outline(-2), {}, {});
+  EXPECT_NEAR(inside.scale, 1 - (1 - flush.scale) * (0.008 + 2 * px) / 0.008, 0.006);
+  EXPECT_NEAR(inside.margin_right_m, -2 * px, 1.5 * px);
+  // Clamped at min_scale.
+  const CraniumFit clamped = FitCranium({}, Default(), Depth(), Outline(-12), {}, {});
+  EXPECT_EQ(clamped.scale, CraniumFitOptions{}.min_scale);
+  // The hair mask stands in for a missing matte.
+  const CraniumFit from_mask = FitCranium({}, Default(), Depth(), Image(), ToMask(Outline(0)), {});
+  EXPECT_NEAR(from_mask.scale, flush.scale, 1e-9);
+}
+
+TEST(CraniumFit, UnseenSidesAreNotMeasured) {
+  // Outside the photo everywhere: nothing measured, the cranium stays.
+  const std::vector<uint8_t> none(static_cast<size_t>(kSize) * kSize, 0);
+  const CraniumFit fit = FitCranium({}, Default(), Depth(), Outline(0), {}, none);
+  EXPECT_EQ(fit.rows_measured, 0);
+  EXPECT_EQ(fit.scale, 1.0);
+  // One side cut off by the photo's edge: the other side's need counts for both.
+  std::vector<uint8_t> right_half(none.size(), 0);
+  for (int v = 0; v < kSize; ++v)
+    for (int u = kSize / 2 - 20; u < kSize; ++u) right_half[static_cast<size_t>(v) * kSize + u] = 1;
+  const CraniumFit one = FitCranium({}, Default(), Depth(), Outline(0), {}, right_half);
+  EXPECT_EQ(one.rows_measured, 9);
+  EXPECT_EQ(one.margin_right_m, 0);  // not measured
+  EXPECT_NEAR(one.scale, 0.92, 0.01);
+  // Turned off.
+  CraniumFitOptions off;
+  off.enabled = false;
+  EXPECT_EQ(FitCranium(off, Default(), Depth(), Outline(-4), {}, {}).scale, 1.0);
+}
+
+TEST(CraniumFit, OptionsAndShapesChecked) {
+  CraniumFitOptions o;
+  o.min_scale = 0.8;
+  EXPECT_THROW(FitCranium(o, Default(), Depth(), Outline(0), {}, {}), InvalidArgument);
+  o = CraniumFitOptions{};
+  o.hair_m = -0.001;
+  EXPECT_THROW(o.Check(), InvalidArgument);
+  EXPECT_THROW(FitCranium({}, Default(), Depth(), Image(kSize / 2, kSize / 2, 1), {}, {}),
+               InvalidArgument);
+  EXPECT_THROW(FitCranium({}, Default(), Depth(), Image(), {}, {}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace hairgan

@@ -39,6 +39,7 @@ void RunPhoto(const PhotoArgs& args) {
                        : "automatic";
   std::printf("hair mask: %.1f %% of the %dx%d image (%s)\n", 100.0 * hair / r.mask.size(), s, s,
               source.c_str());
+  std::printf("%s\n", DescribeCraniumFit(r.cranium).c_str());
   for (const std::string& warning : r.warnings) std::printf("warning: %s\n", warning.c_str());
   double total = 0;
   for (const auto& [stage, seconds] : r.timings) {

@@ -56,6 +56,7 @@ void RunReconstruct(ReconstructArgs& args) {
       static_cast<long long>(metrics.scalp_holes_back.largest), r.photo.x.width,
       static_cast<long long>(metrics.standing.standing),
       static_cast<long long>(metrics.standing.upper_head_strands));
+  std::printf("%s\n", DescribeCraniumFit(r.photo.cranium).c_str());
   for (const std::string& warning : r.photo.warnings) std::printf("warning: %s\n", warning.c_str());
   double total = 0;
   std::printf("time per stage:");

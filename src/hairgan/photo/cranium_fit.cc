@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "hairgan/core/errors.h"
@@ -113,6 +114,22 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
   if (!right_margins.empty()) fit.margin_right_m = Median(right_margins);
   if (!left_margins.empty()) fit.margin_left_m = Median(left_margins);
   return fit;
+}
+
+std::string DescribeCraniumFit(const CraniumFit& fit) {
+  if (fit.rows_measured == 0) return "bust cranium: as given (the head's width not measured)";
+  char margins[128];
+  std::snprintf(
+      margins, sizeof(margins),
+      "the head in the photo leaves %.1f / %.1f mm beside the bust's temples, right / left",
+      1000 * fit.margin_right_m, 1000 * fit.margin_left_m);
+  char line[256];
+  if (fit.scale < 1)
+    std::snprintf(line, sizeof(line), "bust cranium: %.3f of the USC head's width (%s)", fit.scale,
+                  margins);
+  else
+    std::snprintf(line, sizeof(line), "bust cranium: as given (%s)", margins);
+  return line;
 }
 
 }  // namespace hairgan

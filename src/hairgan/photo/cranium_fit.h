@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "hairgan/bust/bust.h"
@@ -52,5 +53,9 @@ struct CraniumFit {
 CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
                       const std::vector<float>& bust_depth, const Image& outline,
                       const std::vector<uint8_t>& mask, const std::vector<uint8_t>& coverage);
+
+// One line for the user, e.g. "bust cranium: 0.881 of the USC head's width (the head in the photo
+// leaves 5.7 / -11.3 mm beside the bust's temples, right / left)".
+std::string DescribeCraniumFit(const CraniumFit& fit);
 
 }  // namespace hairgan

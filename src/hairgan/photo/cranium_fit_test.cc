@@ -51,6 +51,19 @@ TEST(CraniumFit, AWideOutlineKeepsTheCranium) {
   EXPECT_EQ(fit.rows_measured, 9);
   EXPECT_NEAR(fit.margin_right_m, grow * px, 1.5 * px);
   EXPECT_NEAR(fit.margin_left_m, grow * px, 1.5 * px);
+  EXPECT_EQ(
+      DescribeCraniumFit(fit).rfind("bust cranium: as given (the head in the photo leaves ", 0),
+      0u);
+  CraniumFit narrowed;
+  narrowed.scale = 0.881;
+  narrowed.rows_measured = 9;
+  narrowed.margin_right_m = 0.0057;
+  narrowed.margin_left_m = -0.0113;
+  EXPECT_EQ(DescribeCraniumFit(narrowed),
+            "bust cranium: 0.881 of the USC head's width (the head in the photo leaves 5.7 / -11.3 "
+            "mm beside the bust's temples, right / left)");
+  EXPECT_EQ(DescribeCraniumFit(CraniumFit{}),
+            "bust cranium: as given (the head's width not measured)");
 }
 
 TEST(CraniumFit, AnOutlineAsWideAsTheBustNarrowsItByTheHairLayer) {

@@ -62,6 +62,17 @@ const PhotoResult& Astronaut() {
   return result;
 }
 
+// The astronaut with `mask` (S × S) as the user's aligned-space mask file `name`. She is 512 × 512
+// = S herself, so an unmarked mask of that size would be the photo's: the aligned space is said.
+PhotoResult AstronautWithAlignedMask(const Image& mask, const std::string& name) {
+  const std::string path = TempPath(name);
+  WritePng(path, mask);
+  PhotoOptions options;
+  options.mask_path = path;
+  options.mask_space = MaskSpace::kAligned;
+  return PhotoToMaps(options, kAstronaut, TestBust());
+}
+
 double Fraction(const std::vector<uint8_t>& mask) {
   size_t n = 0;
   for (uint8_t m : mask) n += m != 0;
@@ -368,12 +379,7 @@ TEST(PhotoToMaps, CraniumFollowsTheHeadsWidth) {
   const int s = bob.aligned.width;
   Image mask(s, s, 1, 0.0f);
   for (size_t i = 0; i < bob.bust_depth.size(); ++i) mask.pixels[i] = bob.bust_depth[i] > 0;
-  const std::string path = TempPath("mask_bust_outline.png");
-  WritePng(path, mask);
-  PhotoOptions options;
-  options.mask_path = path;
-  options.mask_space = MaskSpace::kAligned;
-  const PhotoResult r = PhotoToMaps(options, kAstronaut, TestBust());
+  const PhotoResult r = AstronautWithAlignedMask(mask, "mask_bust_outline.png");
   EXPECT_GT(r.cranium.scale, 0.89);  // measured 0.910, 708 pixels bared
   EXPECT_LT(r.cranium.scale, 0.94);
   EXPECT_FALSE(r.posed_bust.SharesShapeWith(TestBust()));
@@ -508,22 +514,15 @@ TEST(PhotoToMaps, UserMaskOverridesAndWrongSizeIsNamed) {
   Image mask(s, s, 1, 0.0f);
   for (int v = 100; v < 200; ++v)
     for (int u = 150; u < 350; ++u) mask.at(u, v) = 1.0f;
-  const std::string path = TempPath("mask_aligned.png");
-  WritePng(path, mask);
-  PhotoOptions options;
-  options.mask_path = path;
-  // The astronaut is 512 × 512 = S itself: an unmarked mask of that size is the photo's, so the
-  // aligned one must be said.
-  options.mask_space = MaskSpace::kAligned;
-  const PhotoResult r = PhotoToMaps(options, kAstronaut, TestBust());
+  const PhotoResult r = AstronautWithAlignedMask(mask, "mask_aligned.png");
   EXPECT_TRUE(r.mask_from_file);
   EXPECT_EQ(r.mask_space, MaskSpace::kAligned);
   EXPECT_NEAR(Fraction(r.mask), 100.0 * 200 / (s * s), 1e-9);
 
   const std::string wrong = TempPath("mask_wrong.png");
   WritePng(wrong, Image(100, 50, 1, 1.0f));
+  PhotoOptions options;
   options.mask_path = wrong;
-  options.mask_space = MaskSpace::kAuto;
   const std::string message = ErrorMessage([&] { PhotoToMaps(options, kAstronaut, TestBust()); });
   EXPECT_NE(message.find(wrong), std::string::npos) << message;
   EXPECT_NE(message.find("100x50"), std::string::npos) << message;

@@ -59,7 +59,7 @@ struct BustOptions {
   // by it above cranium_narrow_top_y and by 1 at and below cranium_narrow_bottom_y (a smoothstep
   // between), so the face below the brows, the landmarks used for alignment and the ears keep
   // their place. A photo whose head, hair included, is no wider than the bare USC cranium at the
-  // temples gets a narrower one (photo/head_width.h); training uses 1.
+  // temples gets a narrower one (photo/cranium_fit.h); training uses 1.
   double cranium_width_scale = 1.0;
   double cranium_narrow_bottom_y = 1.765;  // m, reference head (ear tops ≈ 1.77, brows ≈ 1.78)
   double cranium_narrow_top_y = 1.805;     // m, reference head (the temples)

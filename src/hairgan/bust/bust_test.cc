@@ -616,30 +616,35 @@ TEST(BustProcedural, NarrowerCraniumKeepsTheFace) {
   o.mesh_resolution = 0.008;
   const Bust b = Bust::Procedural(o);
   const Bust& a = Default();
-  auto half_width = [](const Bust& bust, double y) {
+  auto half_width = [](const Bust& bust, double y, double side) {
     double x = 0;
     for (double z = -0.1; z <= 0.1; z += 0.002)
-      x = std::max(x, Hit(bust, {0.5, y, z}, {-1, 0, 0}).x());
+      x = std::max(x, side * Hit(bust, {side * 0.5, y, z}, {-side, 0, 0}).x());
     return x;
   };
   for (double y : {1.81, 1.83, 1.85}) {
-    const double wa = half_width(a, y), wb = half_width(b, y);
-    EXPECT_NEAR(wb / wa, 0.88, 0.01) << "y = " << y;
-    EXPECT_NEAR(half_width(b, y), -Hit(b, {-0.5, y, -0.01}, {1, 0, 0}).x(), 0.01);  // symmetric
+    EXPECT_NEAR(half_width(b, y, 1) / half_width(a, y, 1), 0.88, 0.01) << "y = " << y;
+    EXPECT_NEAR(half_width(b, y, 1), half_width(b, y, -1), 1e-3) << "y = " << y;  // symmetric
   }
   for (double y : {1.62, 1.68, 1.72, 1.75})  // jaw, cheeks, ears, eyes
-    EXPECT_NEAR(half_width(b, y), half_width(a, y), 2e-3) << "y = " << y;
-  EXPECT_NEAR(b.SignedDistance({0, 1.887, -0.008}), 0, 1.5e-3);  // the top stays
+    EXPECT_NEAR(half_width(b, y, 1), half_width(a, y, 1), 2e-3) << "y = " << y;
   // The landmarks used for alignment (jaw, nose, eyes, mouth) keep their place; the brows (weight
   // 0 in the alignment) move in by at most 3 mm.
   const std::vector<Vector3d> la = a.Landmarks(), lb = b.Landmarks();
   for (int i = 0; i < 68; ++i)
     EXPECT_LT((la[i] - lb[i]).norm(), i >= 17 && i <= 26 ? 3e-3 : 1e-3) << "landmark " << i;
-  // A distance near the narrowed surface is still a distance, and roots lie on it.
+  // Distances near the narrowed surface are distances (the top faces up, across the narrowing;
+  // the temples face out, along it), and roots lie on the surface.
+  EXPECT_NEAR(b.SignedDistance({0, 1.890, -0.008}), a.SignedDistance({0, 1.890, -0.008}), 1e-4);
+  const double temple = half_width(b, 1.83, 1);
+  EXPECT_NEAR(b.SignedDistance({temple + 0.003, 1.83, -0.01}), 0.003, 3e-4);
+  double worst = 0;
   for (const ScalpPoint& s : b.SampleScalp(200, 5)) {
     EXPECT_NEAR(b.SignedDistance(s.position), 0, 5e-4);
-    EXPECT_NEAR(b.SignedDistance(s.position + 0.003 * s.normal), 0.003, 6e-4);
+    worst = std::max(worst, std::abs(b.SignedDistance(s.position + 0.003 * s.normal) - 0.003));
   }
+  std::printf("narrowed cranium: distance 3 mm out off by at most %.2f mm\n", 1000 * worst);
+  EXPECT_LT(worst, 4e-4);
   EXPECT_LT(b.ScalpArea(), a.ScalpArea());
   EXPECT_GT(b.ScalpArea(), 0.9 * a.ScalpArea());
 }

@@ -15,6 +15,8 @@ constexpr double kPi = 3.14159265358979323846;
 // half-width, nose tip and back.
 constexpr double kRefTop = 1.887, kRefChin = 1.610, kRefHalfWidth = 0.1009, kRefNose = 0.137,
                  kRefBack = -0.12;
+// The cranium ellipsoid of the reference head (HeadReference).
+const Vector3d kCraniumCentre(0, 1.7711, -0.0152), kCraniumRadii(0.1013, 0.1167, 0.1051);
 
 double Ellipsoid(const Vector3d& p, const Vector3d& c, const Vector3d& r) {
   const Vector3d d = p - c;
@@ -197,17 +199,28 @@ double ProceduralSdf::CraniumScale(double y_ref, double* slope) const {
   return 1 + (k - 1) * t * t * (3 - 2 * t);
 }
 
-double ProceduralSdf::DistanceScale(const Vector3d& q) const {
+double ProceduralSdf::DistanceScale(const Vector3d& q, double d_ref) const {
   if (o_.cranium_width_scale == 1.0) return min_scale_;
-  // The reference point of p is q = (x / k(y), y, z): its Jacobian [[1/k, −x·k'/k²], [0, 1]] in
-  // (x, y) stretches distances by at most its spectral norm, so the reference distance divided by
-  // it is a distance in model space to first order (exact where k is constant).
+  // The reference point of p is q = (x / k(y), y, z), whose Jacobian in (x, y) is
+  // J = [[1/k, −x·k'/k²], [0, 1]] (x·k'/k² = q.x·k'/k). Far from the surface the reference
+  // distance is divided by J's spectral norm, a bound on how much J stretches any direction (a
+  // lower bound on the distance, safe for sphere tracing). Near it, it is divided by |Jᵀ·n|, the
+  // stretch along the surface normal n, which makes it the distance to first order; n is taken
+  // from the cranium ellipsoid (the narrowed part), blended to the bound over 2 cm.
   double slope = 0;
   const double k = CraniumScale(q.y(), &slope);
-  const double a = 1 / k, b = std::abs(q.x() * slope / k);  // q.x = x / k: x·k'/k² = q.x·k'/k
+  const double a = 1 / k, b = q.x() * slope / k;
   const double tr = a * a + b * b + 1;
-  const double norm = std::sqrt(0.5 * (tr + std::sqrt(std::max(tr * tr - 4 * a * a, 0.0))));
-  return min_scale_ / norm;
+  const double bound = std::sqrt(0.5 * (tr + std::sqrt(std::max(tr * tr - 4 * a * a, 0.0))));
+  const Vector3d n = (q - kCraniumCentre).cwiseQuotient(kCraniumRadii.cwiseProduct(kCraniumRadii));
+  const double nn = n.norm();
+  double along = bound;
+  if (nn > 1e-12) {
+    const Vector3d u = n / nn;  // Jᵀ·u
+    along = Vector3d(a * u.x(), -b * u.x() + u.y(), u.z()).norm();
+  }
+  const double w = std::clamp(std::abs(d_ref) / 0.02, 0.0, 1.0);
+  return min_scale_ / ((1 - w) * along + w * bound);
 }
 
 Vector3d ProceduralSdf::FromReference(const Vector3d& q) const {
@@ -227,7 +240,7 @@ Vector3d ProceduralSdf::ToReference(const Vector3d& p) const {
 double ProceduralSdf::HeadReference(const Vector3d& q, bool ears, bool* near_ear) const {
   const Vector3d qa(std::abs(q.x()), q.y(), q.z());
   // Cranium and the forehead in front of it.
-  double d = Ellipsoid(q, Vector3d(0, 1.7711, -0.0152), Vector3d(0.1013, 0.1167, 0.1051));
+  double d = Ellipsoid(q, kCraniumCentre, kCraniumRadii);
   d = Smin(d, Ellipsoid(q, Vector3d(0, 1.7901, 0.0232), Vector3d(0.0841, 0.0821, 0.0896)), 0.02);
   // The face only matters near the front of the head: skip it far away (exact, since each blend
   // leaves the shape unchanged beyond its width and every face primitive lies inside the sphere).
@@ -299,7 +312,8 @@ double ProceduralSdf::Distance(const Vector3d& p) const {
   const double body_bound = p.y() - body_top_;
   if (body_bound > 0.03) {
     const Vector3d q = ToReference(p);
-    const double head = HeadReference(q, true, nullptr) * DistanceScale(q);
+    const double head_ref = HeadReference(q, true, nullptr);
+    const double head = head_ref * DistanceScale(q, head_ref);
     if (body_bound > head + 0.03) return head;
     return Smin(head, Body(p), 0.025);
   }
@@ -307,17 +321,20 @@ double ProceduralSdf::Distance(const Vector3d& p) const {
   const double head_bound = (p - head_bound_centre_).norm() - head_bound_radius_;
   if (head_bound > std::max(body, cut) + 0.03) return std::max(body, cut);
   const Vector3d q = ToReference(p);
-  return std::max(Smin(HeadReference(q, true, nullptr) * DistanceScale(q), body, 0.025), cut);
+  const double head_ref = HeadReference(q, true, nullptr);
+  return std::max(Smin(head_ref * DistanceScale(q, head_ref), body, 0.025), cut);
 }
 
 double ProceduralSdf::FaceDistance(const Vector3d& p) const {
   const Vector3d q = ToReference(p);
-  return HeadReference(q, false, nullptr) * DistanceScale(q);
+  const double d = HeadReference(q, false, nullptr);
+  return d * DistanceScale(q, d);
 }
 
 double ProceduralSdf::EarDistance(const Vector3d& p) const {
   const Vector3d q = ToReference(p);
-  return EarReference(Vector3d(std::abs(q.x()), q.y(), q.z())) * DistanceScale(q);
+  const double d = EarReference(Vector3d(std::abs(q.x()), q.y(), q.z()));
+  return d * DistanceScale(q, d);
 }
 
 Vector3d ProceduralSdf::HeadCenter() const { return FromReference(kRefHeadCenter); }

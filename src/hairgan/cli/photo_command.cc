@@ -8,8 +8,8 @@
 #include "hairgan/bust/bust.h"
 #include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
-#include "hairgan/cli/mask_options.h"
 #include "hairgan/cli/orient_options.h"
+#include "hairgan/cli/photo_options.h"
 #include "hairgan/photo/photo_files.h"
 #include "hairgan/photo/photo_to_maps.h"
 

@@ -6,7 +6,7 @@
 #include "hairgan/cli/bust_options.h"
 #include "hairgan/cli/commands.h"
 #include "hairgan/cli/forward_options.h"
-#include "hairgan/cli/mask_options.h"
+#include "hairgan/cli/photo_options.h"
 #include "hairgan/cli/strand_options.h"
 #include "hairgan/cli/synthesis_options.h"
 #include "hairgan/core/errors.h"

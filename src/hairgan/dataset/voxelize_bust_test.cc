@@ -83,7 +83,9 @@ TEST(VoxelizeBustTest, PoseBustRotatesTheSurface) {
     // only a bound deep inside, so compare the side, away from the surface).
     const Eigen::Vector3d m(-p.x(), p.y(), p.z());
     const double sd = ProceduralBust().SignedDistance(p);
-    if (std::abs(sd) > 0.002) EXPECT_EQ(ProceduralBust().SignedDistance(m) < 0, sd < 0);
+    if (std::abs(sd) > 0.002) {
+      EXPECT_EQ(ProceduralBust().SignedDistance(m) < 0, sd < 0);
+    }
   }
 }
 

@@ -16,7 +16,11 @@ using Eigen::Vector3d;
 void CraniumFitOptions::Check() const {
   CheckArgument(hair_m >= 0 && hair_m <= 0.03,
                 "CraniumFitOptions: hair_m must lie in [0, 0.03] m, got " + std::to_string(hair_m));
-  CheckArgument(bottom_y < top_y, "CraniumFitOptions: need bottom_y < top_y");
+  const double ramp_top = BustOptions{}.cranium_narrow_top_y;
+  CheckArgument(bottom_y >= ramp_top && bottom_y < top_y,
+                "CraniumFitOptions: need " + std::to_string(ramp_top) +
+                    " (where the bust's narrowing is complete) <= bottom_y < top_y, got " +
+                    std::to_string(bottom_y) + ", " + std::to_string(top_y));
   CheckArgument(rows >= 1, "CraniumFitOptions: rows must be ≥ 1, got " + std::to_string(rows));
   CheckArgument(
       min_scale > 0.8 && min_scale <= 1,
@@ -48,12 +52,20 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
   if (!options.enabled) return fit;
   const int s = static_cast<int>(std::lround(std::sqrt(static_cast<double>(bust_depth.size()))));
   const size_t n = static_cast<size_t>(s) * s;
-  CheckArgument(s >= 16 && bust_depth.size() == n, "FitCranium: bust depth map must be S × S");
+  CheckArgument(s >= 16 && bust_depth.size() == n,
+                "FitCranium: the bust depth map must be S × S with S ≥ 16, got " +
+                    std::to_string(bust_depth.size()) + " values");
   const bool use_matte = !outline.pixels.empty();
+  const std::string size = std::to_string(s) + " × " + std::to_string(s);
   CheckArgument(!use_matte || (outline.width == s && outline.height == s && outline.channels == 1),
-                "FitCranium: the outline must be S × S, 1 channel");
-  CheckArgument(use_matte || mask.size() == n, "FitCranium: the mask must be S·S");
-  CheckArgument(coverage.empty() || coverage.size() == n, "FitCranium: coverage must be S·S");
+                "FitCranium: the outline must be " + size + ", 1 channel, got " +
+                    std::to_string(outline.width) + " × " + std::to_string(outline.height) + " × " +
+                    std::to_string(outline.channels));
+  CheckArgument(use_matte || mask.size() == n, "FitCranium: the mask must have " + size +
+                                                   " values, got " + std::to_string(mask.size()));
+  CheckArgument(
+      coverage.empty() || coverage.size() == n,
+      "FitCranium: coverage must have " + size + " values, got " + std::to_string(coverage.size()));
 
   const ImageCamera camera(s);
   const Eigen::Isometry3d& pose = posed_bust.pose();
@@ -78,11 +90,15 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
     while (pixel(centre + sign * t * dir, &i) && bust_depth[i] > 0) t += step;
     if (t == 0) return w;
     w.bust = t - step;
+    // The outline's edge: the last outline pixel before a gap of more than kGap pixels beyond the
+    // bust's edge (a gap inside the bust is allowed: a hair mask's bare forehead).
+    constexpr double kGap = 2;
     for (double u = 0; u <= w.bust + reach; u += step) {
       if (!pixel(centre + sign * u * dir, &i)) return w;  // the band leaves the image
       if (!coverage.empty() && !coverage[i] && u <= w.bust + hair) return w;
       const bool in = use_matte ? outline.pixels[i] > 0.5f : mask[i] != 0;
       if (in) w.outline = u;
+      if (u > w.bust && u - std::max(w.outline, w.bust) > kGap) break;
     }
     w.measured = w.outline > 0;
     return w;
@@ -98,15 +114,16 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
     if (!right.measured && !left.measured) continue;
     const double half = 0.5 * (right.bust + left.bust);
     if (half <= 0) continue;
-    // A side not seen (outside the photo, nothing of the outline there) is taken to need what the
-    // other side needs.
-    double deficit_right = right.measured ? std::max(0.0, hair - (right.outline - right.bust)) : -1;
-    double deficit_left = left.measured ? std::max(0.0, hair - (left.outline - left.bust)) : -1;
-    if (deficit_right < 0) deficit_right = deficit_left;
-    if (deficit_left < 0) deficit_left = deficit_right;
-    scales.push_back(1 - 0.5 * (deficit_right + deficit_left) / half);
-    if (right.measured) right_margins.push_back((right.outline - right.bust) * camera.pixel_size());
-    if (left.measured) left_margins.push_back((left.outline - left.bust) * camera.pixel_size());
+    // The head's width: the mean of the two sides' margins (a head off the bust's centre line, or
+    // turned, has more on one side and less on the other); a side not seen (outside the photo,
+    // nothing of the outline there) counts as the other.
+    const double margin_right = right.outline - right.bust, margin_left = left.outline - left.bust;
+    const double margin = right.measured && left.measured ? 0.5 * (margin_right + margin_left)
+                          : right.measured                ? margin_right
+                                                          : margin_left;
+    scales.push_back(1 - std::max(0.0, hair - margin) / half);
+    if (right.measured) right_margins.push_back(margin_right * camera.pixel_size());
+    if (left.measured) left_margins.push_back(margin_left * camera.pixel_size());
   }
   fit.rows_measured = static_cast<int>(scales.size());
   if (scales.empty()) return fit;
@@ -118,11 +135,16 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
 
 std::string DescribeCraniumFit(const CraniumFit& fit) {
   if (fit.rows_measured == 0) return "bust cranium: as given (the head's width not measured)";
-  char margins[128];
-  std::snprintf(
-      margins, sizeof(margins),
-      "the head in the photo leaves %.1f / %.1f mm beside the bust's temples, right / left",
-      1000 * fit.margin_right_m, 1000 * fit.margin_left_m);
+  auto side = [](double margin) {
+    char text[32];
+    if (std::isnan(margin)) return std::string("not seen");
+    std::snprintf(text, sizeof(text), "%.1f mm", 1000 * margin);
+    return std::string(text);
+  };
+  char margins[160];
+  std::snprintf(margins, sizeof(margins),
+                "the head in the photo leaves %s / %s beside the bust's temples, right / left",
+                side(fit.margin_right_m).c_str(), side(fit.margin_left_m).c_str());
   char line[256];
   if (fit.scale < 1)
     std::snprintf(line, sizeof(line), "bust cranium: %.3f of the USC head's width (%s)", fit.scale,

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
+#include "hairgan/bust/pose_bust.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
+#include "hairgan/core/pose.h"
 
 namespace hairgan {
 namespace {
@@ -22,19 +26,21 @@ const std::vector<float>& Depth() {
   return depth;
 }
 
-// The bust's front-view silhouette, each row's span widened by `grow_px` on both sides (narrowed
-// when negative), as a matte in [0, 1].
-Image Outline(int grow_px) {
+// A depth map's silhouette, each row's span widened by `grow_px` on both sides (narrowed when
+// negative; by `right_px` on the image's right, the subject's left, when given), as a matte.
+Image Outline(const std::vector<float>& depth, int grow_px, std::optional<int> right_px = {}) {
   Image out(kSize, kSize, 1);
   for (int v = 0; v < kSize; ++v) {
     int lo = kSize, hi = -1;
     for (int u = 0; u < kSize; ++u)
-      if (Depth()[static_cast<size_t>(v) * kSize + u] > 0)
-        lo = std::min(lo, u), hi = std::max(hi, u);
-    for (int u = std::max(0, lo - grow_px); u <= std::min(kSize - 1, hi + grow_px); ++u)
-      out.at(u, v) = 1;
+      if (depth[static_cast<size_t>(v) * kSize + u] > 0) lo = std::min(lo, u), hi = std::max(hi, u);
+    const int end = std::min(kSize - 1, hi + right_px.value_or(grow_px));
+    for (int u = std::max(0, lo - grow_px); u <= end; ++u) out.at(u, v) = 1;
   }
   return out;
+}
+Image Outline(int grow_px, std::optional<int> right_px = {}) {
+  return Outline(Depth(), grow_px, right_px);
 }
 
 std::vector<uint8_t> ToMask(const Image& outline) {
@@ -60,8 +66,8 @@ TEST(CraniumFit, AWideOutlineKeepsTheCranium) {
   narrowed.margin_right_m = 0.0057;
   narrowed.margin_left_m = -0.0113;
   EXPECT_EQ(DescribeCraniumFit(narrowed),
-            "bust cranium: 0.881 of the USC head's width (the head in the photo leaves 5.7 / -11.3 "
-            "mm beside the bust's temples, right / left)");
+            "bust cranium: 0.881 of the USC head's width (the head in the photo leaves 5.7 mm / "
+            "-11.3 mm beside the bust's temples, right / left)");
   EXPECT_EQ(DescribeCraniumFit(CraniumFit{}),
             "bust cranium: as given (the head's width not measured)");
 }
@@ -85,6 +91,45 @@ TEST(CraniumFit, AnOutlineAsWideAsTheBustNarrowsItByTheHairLayer) {
   EXPECT_NEAR(from_mask.scale, flush.scale, 1e-9);
 }
 
+TEST(CraniumFit, TheHeadsWidthCountsNotItsPlace) {
+  // An outline as wide as the bust plus 8 mm on each side but shifted 8 mm to one side (a head
+  // off the bust's centre line) needs no narrowing: the mean margin is 8 mm.
+  const double px = ImageCamera(kSize).pixel_size();
+  const int hair = static_cast<int>(std::lround(0.008 / px));
+  const CraniumFit shifted = FitCranium({}, Default(), Depth(), Outline(0, 2 * hair), {}, {});
+  EXPECT_GT(shifted.scale, 0.99);
+  EXPECT_NEAR(shifted.margin_right_m, 0, 1.5 * px);
+  EXPECT_NEAR(shifted.margin_left_m, 2 * hair * px, 1.5 * px);
+  // A stray blob 3 cm out beyond a gap is not the head's edge.
+  Image blob = Outline(0);
+  for (int v = 0; v < kSize; ++v)
+    for (int u = 0; u < 6; ++u) {
+      int hi = -1;
+      for (int w = 0; w < kSize; ++w)
+        if (Depth()[static_cast<size_t>(v) * kSize + w] > 0) hi = w;
+      if (hi >= 0 && hi + 21 + u < kSize) blob.at(hi + 21 + u, v) = 1;
+    }
+  EXPECT_NEAR(FitCranium({}, Default(), Depth(), blob, {}, {}).scale,
+              FitCranium({}, Default(), Depth(), Outline(0), {}, {}).scale, 1e-9);
+}
+
+TEST(CraniumFit, FollowsTheHeadsRollAndYaw) {
+  // The rows run along the posed bust's horizontal: a rolled or turned head flush with its
+  // outline needs the same 8 mm as the upright one (0.92 at the default width).
+  const double upright = FitCranium({}, Default(), Depth(), Outline(0), {}, {}).scale;
+  Pose roll;
+  roll.angle_z_deg = 10;
+  Pose yaw;
+  yaw.angle_y_deg = 20;
+  for (const Pose& pose : {roll, yaw}) {
+    const Bust posed = PoseBust(pose, Default());
+    const std::vector<float> depth = BustDepthMap(posed, kSize);
+    const CraniumFit fit = FitCranium({}, posed, depth, Outline(depth, 0), {}, {});
+    EXPECT_EQ(fit.rows_measured, 9);
+    EXPECT_NEAR(fit.scale, upright, 0.015) << pose.angle_y_deg << " " << pose.angle_z_deg;
+  }
+}
+
 TEST(CraniumFit, UnseenSidesAreNotMeasured) {
   // Outside the photo everywhere: nothing measured, the cranium stays.
   const std::vector<uint8_t> none(static_cast<size_t>(kSize) * kSize, 0);
@@ -97,7 +142,9 @@ TEST(CraniumFit, UnseenSidesAreNotMeasured) {
     for (int u = kSize / 2 - 20; u < kSize; ++u) right_half[static_cast<size_t>(v) * kSize + u] = 1;
   const CraniumFit one = FitCranium({}, Default(), Depth(), Outline(0), {}, right_half);
   EXPECT_EQ(one.rows_measured, 9);
-  EXPECT_EQ(one.margin_right_m, 0);  // not measured
+  EXPECT_TRUE(std::isnan(one.margin_right_m));  // not measured
+  EXPECT_NE(DescribeCraniumFit(one).find("leaves not seen / "), std::string::npos)
+      << DescribeCraniumFit(one);
   EXPECT_NEAR(one.scale, 0.92, 0.01);
   // Turned off.
   CraniumFitOptions off;
@@ -111,6 +158,9 @@ TEST(CraniumFit, OptionsAndShapesChecked) {
   EXPECT_THROW(FitCranium(o, Default(), Depth(), Outline(0), {}, {}), InvalidArgument);
   o = CraniumFitOptions{};
   o.hair_m = -0.001;
+  EXPECT_THROW(o.Check(), InvalidArgument);
+  o = CraniumFitOptions{};
+  o.bottom_y = 1.78;  // inside the bust's narrowing ramp
   EXPECT_THROW(o.Check(), InvalidArgument);
   EXPECT_THROW(FitCranium({}, Default(), Depth(), Image(kSize / 2, kSize / 2, 1), {}, {}),
                InvalidArgument);

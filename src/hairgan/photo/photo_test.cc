@@ -380,7 +380,7 @@ TEST(PhotoToMaps, CraniumFollowsTheHeadsWidth) {
   Image mask(s, s, 1, 0.0f);
   for (size_t i = 0; i < bob.bust_depth.size(); ++i) mask.pixels[i] = bob.bust_depth[i] > 0;
   const PhotoResult r = AstronautWithAlignedMask(mask, "mask_bust_outline.png");
-  EXPECT_GT(r.cranium.scale, 0.89);  // measured 0.910, 708 pixels bared
+  EXPECT_GT(r.cranium.scale, 0.89);  // measured 0.910, 710 pixels bared
   EXPECT_LT(r.cranium.scale, 0.94);
   EXPECT_FALSE(r.posed_bust.SharesShapeWith(TestBust()));
   for (int i : {30, 36, 45, 48, 54})
@@ -398,8 +398,8 @@ TEST(PhotoToMaps, CraniumFollowsTheHeadsWidth) {
   std::printf("cranium fitted to a mask as wide as the bust: scale %.3f, %zu pixels bared\n",
               r.cranium.scale, bared);
   // About 8 mm (5.6 px) on each side of the head, above the ears (a band of 60–70 px).
-  EXPECT_GT(bared, 400u);
-  EXPECT_LT(bared, 1400u);
+  EXPECT_GT(bared, 500u);
+  EXPECT_LT(bared, 950u);
 }
 
 TEST(PhotoToMaps, AstronautMaskCoversHairNotFace) {

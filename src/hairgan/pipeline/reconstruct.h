@@ -85,9 +85,9 @@ Reconstruction ReconstructFromMaps(const ReconstructOptions& options, PhotoResul
 Reconstruction ReconstructFromVolume(const ReconstructOptions& options, PhotoResult photo,
                                      Volume volume, const Preset& preset);
 
-// The synthesis step of both: r->volume, r->photo.x and r->photo.posed_bust → r->hair, r->growth,
-// r->deform, r->scalp_cover and a "synthesis" timing. `volume_name` names the volume in error
-// messages.
+// The synthesis step of both: r->volume, r->photo.SynthesisMaps() and r->photo.posed_bust →
+// r->hair, r->growth, r->deform, r->scalp_cover and a "synthesis" timing. `volume_name` names the
+// volume in error messages.
 void SynthesizeReconstruction(const ReconstructOptions& options, const std::string& volume_name,
                               Reconstruction* r);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <string>
 
 #include "hairgan/photo/photo_to_maps.h"
@@ -29,11 +30,16 @@ inline void AddUserMaskOptions(CLI::App* cmd, PhotoOptions* options) {
 
 // --no-cranium-fit.
 inline void AddCraniumFitOption(CLI::App* cmd, PhotoOptions* options) {
+  const CraniumFitOptions defaults;
+  char help[320];
+  std::snprintf(help, sizeof(help),
+                "Keep the bust's cranium as wide as the USC head's; by default it is narrowed "
+                "(down to %.2f of it) where the head in the photo, hair included, leaves less than "
+                "%.0f mm of hair beside it above the ears, so that short hair there is not trimmed "
+                "away",
+                defaults.min_scale, 1000 * defaults.hair_m);
   cmd->add_flag_function(
-      "--no-cranium-fit", [options](int64_t) { options->cranium.enabled = false; },
-      "Keep the bust's cranium as wide as the USC head's; by default it is narrowed (down to 0.85) "
-      "where the head in the photo, hair included, leaves less than 8 mm of hair beside it above "
-      "the ears, so that short hair there is not trimmed away");
+      "--no-cranium-fit", [options](int64_t) { options->cranium.enabled = false; }, help);
 }
 
 }  // namespace hairgan::cli

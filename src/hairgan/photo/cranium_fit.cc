@@ -39,7 +39,7 @@ double Median(std::vector<double> v) {
 struct SideWalk {
   bool measured = false;
   double bust = 0;     // the last step inside the bust silhouette, contiguous from the centre
-  double outline = 0;  // the farthest step inside the outline within reach
+  double outline = 0;  // the outline's edge: its last step before a gap beyond the bust
 };
 
 }  // namespace

@@ -50,8 +50,10 @@ struct CraniumFit {
 
 // `posed_bust` is the aligned (procedural) bust and `bust_depth` its S × S depth map
 // (BustDepthMap); `outline` S × S in [0, 1] (the warped person matte; > ½ = the person) or, when
-// empty, `mask` (S·S, 1 = hair); `coverage` S·S, 1 inside the photo (a side whose band beyond the
-// bust is not all inside the photo is not measured). No measured row: scale 1.
+// empty, `mask` (S·S, 1 = hair); `coverage` S·S, 1 inside the photo, or empty. A side is not
+// measured when its first `hair_m` beyond the bust leaves the photo, or its walk leaves the image
+// within 4 cm of the bust. The outline's edge is its last pixel before a gap of more than 2 px
+// beyond the bust's edge. No measured row: scale 1.
 CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
                       const std::vector<float>& bust_depth, const Image& outline,
                       const std::vector<uint8_t>& mask, const std::vector<uint8_t>& coverage);

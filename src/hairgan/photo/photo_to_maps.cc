@@ -133,9 +133,7 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
       BustOptions fitted;
       fitted.cranium_width_scale = r.cranium.scale;
       r.posed_bust = PoseBust(r.alignment.pose, Bust::Procedural(fitted).Posed(bust.pose()));
-      r.fitted_x = r.x;
-      const std::vector<float> depth = BustDepthMap(r.posed_bust, s);
-      std::copy(depth.begin(), depth.end(), r.fitted_x.data.begin() + 3 * depth.size());
+      r.fitted_x = EncodeMaps(r.directions, r.mask, BustDepthMap(r.posed_bust, s));
     }
   }
   timer.Done("cranium");

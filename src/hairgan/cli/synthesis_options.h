@@ -8,7 +8,7 @@
 
 namespace hairgan::cli {
 
-// --strands, --no-crown-cover, --no-back-cover, --root-emergence, --no-image-warp,
+// --strands, --no-crown-cover, --no-back-cover, --no-seen-cover, --root-emergence, --no-image-warp,
 // --unsigned-roots, --no-deform, --no-fit, --no-fill, --no-trim, --trim-tolerance. `options` must
 // outlive the parse (it lives in the command's shared arguments).
 inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
@@ -22,6 +22,10 @@ inline void AddSynthesisOptions(CLI::App* cmd, SynthesisOptions* options) {
       "--no-back-cover", [options](int64_t) { options->crown.cover_back = false; },
       "Leave the back of the head, which the photo does not show, as the volume has it (by "
       "default it gets hair when the volume covers the top of the head)");
+  cmd->add_flag(
+      "--no-seen-cover", [options](int64_t) { options->crown.cover_seen = false; },
+      "Leave the scalp that the photo shows under its hair (temples, the front of the top) as "
+      "the volume has it (by default it gets hair along the photo's direction)");
   cmd->add_option("--root-emergence", options->growth.root_emergence_degrees,
                   "Angle between a strand and the scalp where it emerges, degrees (0, 90]; 90 = "
                   "along the scalp normal")

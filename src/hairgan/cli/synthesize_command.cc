@@ -45,9 +45,10 @@ void RunSynthesize(SynthesizeArgs& args) {
       (long long)s.uncovered_after_fill);
   const CrownCoverStats& c = result.crown_stats;
   std::printf(
-      "scalp cover: %lld of %lld probes covered by the volume; %lld enclosed and %lld on the "
-      "hidden back given hair\n",
-      (long long)c.covered, (long long)c.probes, (long long)c.enclosed, (long long)c.back);
+      "scalp cover: %lld of %lld probes covered by the volume; %lld enclosed, %lld on the "
+      "hidden back and %lld seen under the photo's hair given hair\n",
+      (long long)c.covered, (long long)c.probes, (long long)c.enclosed, (long long)c.back,
+      (long long)c.seen);
   std::printf("time: shape %.2f s, field %.2f s, growth %.2f s\n", result.seconds_shape,
               result.seconds_field, result.seconds_growth);
 }

@@ -217,11 +217,10 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
                          {"margin_left_m", cranium.margin_left_m}};
     report["strands"] = StatsJson(r.hair);
     const CrownCoverStats& c = r.scalp_cover;
-    report["scalp_cover"] = {{"probes", c.probes},
-                             {"covered", c.covered},
-                             {"enclosed", c.enclosed},
-                             {"top_covered_fraction", c.TopCoveredFraction()},
-                             {"back", c.back}};
+    report["scalp_cover"] = {
+        {"probes", c.probes},     {"covered", c.covered},
+        {"enclosed", c.enclosed}, {"top_covered_fraction", c.TopCoveredFraction()},
+        {"back", c.back},         {"seen", c.seen}};
     report["hair_color_srgb"] =
         hair_color ? nlohmann::json{hair_color->x(), hair_color->y(), hair_color->z()}
                    : nlohmann::json();

@@ -7,8 +7,17 @@
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
 #include "hairgan/core/threads.h"
+#include "hairgan/synth/front_view.h"
 
 namespace hairgan {
+namespace {
+
+// A probe is hidden when the bust's front surface at its pixel lies this far in front of it (m).
+constexpr double kSeenDepthTolerance = 0.005;
+// The photo's direction, projected onto the tangent plane, must keep this much of its length.
+constexpr double kMinSeenTangent = 0.3;
+
+}  // namespace
 
 void CrownCoverOptions::Check() const {
   CheckArgument(probe_count == 0 || (probe_count >= 100 && probe_count <= 1000000),
@@ -24,10 +33,12 @@ void CrownCoverOptions::Check() const {
                 "crown cover: back_normal_z must be in [-1, 1]");
   CheckArgument(back_min_top_cover > 0 && back_min_top_cover <= 1,
                 "crown cover: back_min_top_cover must be in (0, 1]");
+  CheckArgument(seen_normal_z >= -1 && seen_normal_z <= 1,
+                "crown cover: seen_normal_z must be in [-1, 1]");
 }
 
 Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
-                  CrownCoverStats* stats) {
+                  CrownCoverStats* stats, const Maps* maps) {
   options.Check();
   CrownCoverStats local;
   CrownCoverStats& st = stats ? *stats : local;
@@ -66,7 +77,7 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
   const double radius2 = options.radius * options.radius;
   const double max_gap = options.max_gap_degrees * M_PI / 180;
   // Why an uncovered probe gets the layer of step 3 (kNone: it does not).
-  enum Layer : uint8_t { kNone, kEnclosed, kHiddenBack };
+  enum Layer : uint8_t { kNone, kEnclosed, kHiddenBack, kSeen };
   std::vector<Layer> layer(probes.size(), kNone);
   ParallelFor(0, static_cast<int64_t>(probes.size()), [&](int64_t i) {
     if (covered[i]) return;
@@ -101,7 +112,46 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
         ++st.back;
       }
 
-  // 3. A layer of unit vectors over the enclosed (and hidden back) probes.
+  // 2c. The scalp the photo shows under its hair mask, with the photo's direction.
+  std::vector<Eigen::Vector3f> seen_direction(probes.size(), Eigen::Vector3f::Zero());
+  if (options.cover_seen && maps) {
+    synth_internal::CheckFrontViewMaps(*maps, "crown cover");
+    const int s = maps->width;
+    const ImageCamera camera(s);
+    auto direction_at = [&](int u, int v) {
+      return Eigen::Vector2d(2.0 * maps->at(0, v, u) - 1, 2.0 * maps->at(1, v, u) - 1);
+    };
+    for (size_t i = 0; i < probes.size(); ++i) {
+      const ScalpPoint& r = probes[i];
+      if (covered[i] || layer[i] != kNone || r.normal.z() <= options.seen_normal_z) continue;
+      int u, v;
+      if (!synth_internal::PixelOf(camera, s, r.position, &u, &v) ||
+          !synth_internal::MaskAt(*maps, u, v) ||
+          synth_internal::HiddenByBust(*maps, u, v, r.position.z(), kSeenDepthTolerance))
+        continue;
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero(), ref = Eigen::Vector2d::Zero();
+      for (int b = std::max(0, v - 2); b <= std::min(s - 1, v + 2); ++b)
+        for (int a = std::max(0, u - 2); a <= std::min(s - 1, u + 2); ++a) {
+          Eigen::Vector2d d = direction_at(a, b);
+          if (!synth_internal::MaskAt(*maps, a, b) || d.norm() < 0.5) continue;
+          d.normalize();
+          if (ref.squaredNorm() == 0) ref = d;
+          const double c = std::max(0.05f, maps->at(2, b, a));
+          sum += (d.dot(ref) < 0 ? -c : c) * d;
+        }
+      if (sum.norm() < 1e-9) continue;
+      Eigen::Vector2d d2 = sum.normalized();
+      if (direction_at(u, v).dot(d2) < 0) d2 = -d2;
+      const Eigen::Vector3d d3(d2.x(), d2.y(), 0);
+      const Eigen::Vector3d tangent = d3 - d3.dot(r.normal) * r.normal;
+      if (tangent.norm() < kMinSeenTangent) continue;  // the photo's hair runs along the normal
+      seen_direction[i] = tangent.normalized().cast<float>();
+      layer[i] = kSeen;
+      ++st.seen;
+    }
+  }
+
+  // 3. A layer of unit vectors over the enclosed, hidden back and seen probes.
   const Eigen::Vector3d down(0, -1, 0);
   for (size_t i = 0; i < probes.size(); ++i) {
     if (layer[i] == kNone) continue;
@@ -111,7 +161,7 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
       int d, h, w;
       if (!grid.PointToIndex(r.position + t * voxel * r.normal, &d, &h, &w)) continue;
       if (out.Occupied(d, h, w) || bust.SignedDistance(grid.VoxelCenter(d, h, w)) < 0) continue;
-      Eigen::Vector3f v = volume.Vector(d, h, w);
+      Eigen::Vector3f v = layer[i] == kSeen ? seen_direction[i] : volume.Vector(d, h, w);
       if (v.norm() < options.min_weak_norm) {
         // Sign-aligned mean of the occupied neighbours.
         Eigen::Vector3f sum = Eigen::Vector3f::Zero(), ref = Eigen::Vector3f::Zero();

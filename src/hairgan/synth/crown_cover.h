@@ -24,6 +24,14 @@
 // top is covered when at least `back_min_top_cover` of the probes whose normal points up
 // (normal.y ≥ 0.7) are. Then every uncovered hidden probe gets the layer. A head whose top is
 // bare (bald, or the hair under a cap) keeps its back as the volume has it.
+// With the photo's maps X (DESIGN.md §3), the scalp that the photo shows under its hair is covered
+// too (`cover_seen`): an uncovered probe facing the camera (normal.z > `seen_normal_z`) whose
+// front-view pixel is hair in the mask and whose scalp the bust does not hide there (channel 3)
+// gets the layer, its vectors the photo's growth direction there (channels 0–2: the
+// confidence-weighted mean over 5 × 5 pixels, sign-aligned, with the centre pixel's sign) as a 3D
+// vector (x, y, 0) projected onto the scalp's tangent plane. The network, seeing the temples and
+// the front of the top edge-on, often leaves them bare under hair the photo shows (short cuts: a
+// bald patch above and in front of the ear in the side views).
 // Frame: model space, metres, y up; the volume is on the voxel grid of its size
 // (core/model_space.h) and in the frame of `bust` (the turned bust of a reconstruction).
 #pragma once
@@ -47,6 +55,8 @@ struct CrownCoverOptions {
   bool cover_back = true;            // the hidden back of the head, when the top is covered
   double back_normal_z = 0.0;        // a probe is hidden below this normal.z, [-1, 1]
   double back_min_top_cover = 0.15;  // covered fraction of the top needed, (0, 1]
+  bool cover_seen = true;            // with maps: the scalp the photo shows under its hair
+  double seen_normal_z = 0.3;        // a probe faces the camera above this normal.z, [-1, 1]
   uint64_t seed = 7;                 // probe positions
   void Check() const;                // throws InvalidArgument naming the field
 };
@@ -58,13 +68,16 @@ struct CrownCoverStats {
   int64_t top = 0;           // probes on the top of the head (normal.y ≥ 0.7)
   int64_t top_covered = 0;   // of which the volume covered
   int64_t back = 0;          // uncovered hidden probes given the layer (the top being covered)
+  int64_t seen = 0;          // uncovered probes under the photo's hair mask given the layer
   int64_t voxels_added = 0;  // empty voxels given a unit vector
   double TopCoveredFraction() const { return double(top_covered) / std::max<int64_t>(1, top); }
 };
 
-// The volume with the crown (and the hidden back) covered (steps 1–3). `volume` must be
-// [3, D, H, W] on a voxel grid of the model box (CheckOrientationVolume). `stats` may be null.
+// The volume with the crown (and the hidden back, and with `maps` the scalp seen under the hair)
+// covered (steps 1–3). `volume` must be [3, D, H, W] on a voxel grid of the model box
+// (CheckOrientationVolume). `maps`: null, or X ([4, S, S]) of the photo whose posed bust is
+// `bust`. `stats` may be null.
 Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
-                  CrownCoverStats* stats = nullptr);
+                  CrownCoverStats* stats = nullptr, const Maps* maps = nullptr);
 
 }  // namespace hairgan

@@ -8,6 +8,7 @@
 #include "hairgan/dataset/voxelize.h"
 #include "hairgan/hairgen/generate_hairstyle.h"
 #include "hairgan/hairgen/hairstyle_params.h"
+#include "hairgan/synth/synth_test_util.h"
 #include "hairgan/synth/synthesize.h"
 
 namespace hairgan {
@@ -161,6 +162,73 @@ TEST(CrownCover, BareScalpAtAnOpenEdgeIsLeftAlone) {
   bad = {};
   bad.back_min_top_cover = 0;
   EXPECT_THROW(CoverCrown(bad, x.weak, x.bust), InvalidArgument);
+}
+
+TEST(CrownCover, ScalpThePhotoShowsUnderHairGetsThePhotosDirection) {
+  // Hair on the subject's right half only (x < 0), under a photo whose mask is hair over the whole
+  // head, its direction straight down: the bare left half that faces the camera is seen under
+  // hair, so it gets the layer, along the photo's direction in the scalp's tangent plane. The
+  // same volume under a mask of the right half only, or without maps, keeps its left half bare.
+  const WeakCrown x;
+  Volume half = x.full;
+  const VoxelGrid grid(GetPreset("cpu"));
+  for (int d = 0; d < grid.depth(); ++d)
+    for (int h = 0; h < grid.height(); ++h)
+      for (int w = 0; w < grid.width(); ++w)
+        if (grid.VoxelCenter(d, h, w).x() > 0)
+          for (int c = 0; c < 3; ++c) half.at(c, d, h, w) = 0;
+  const int s = 256;
+  const std::vector<float> depth = BustDepthMap(x.bust, s);
+  std::vector<uint8_t> everywhere(static_cast<size_t>(s) * s, 1), right(everywhere.size(), 0);
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s / 2; ++u) right[static_cast<size_t>(v) * s + u] = 1;  // x < 0
+  const Maps seen_maps = synth_test::MaskMaps(everywhere, depth, s),
+             right_maps = synth_test::MaskMaps(right, depth, s);
+  CrownCoverOptions options;
+  options.cover_back = false;  // a separate rule
+  CrownCoverStats stats, right_stats, no_maps;
+  const Volume covered = CoverCrown(options, half, x.bust, &stats, &seen_maps);
+  CoverCrown(options, half, x.bust, &right_stats, &right_maps);
+  CoverCrown(options, half, x.bust, &no_maps);
+
+  // Scalp points of the bare half that face the camera, away from the edge at x = 0.
+  int facing = 0, layered = 0;
+  double normal_part = 0, down = 0;
+  for (const ScalpPoint& p : x.bust.SampleScalp(6000, 5)) {
+    if (p.position.x() < 0.02 || p.normal.z() < 0.4) continue;
+    ++facing;
+    for (double t : {0.5, 1.0, 1.5}) {
+      int d, h, w;
+      if (!grid.PointToIndex(p.position + t * grid.step() * p.normal, &d, &h, &w) ||
+          !covered.Occupied(d, h, w))
+        continue;
+      const Eigen::Vector3d v = covered.Vector(d, h, w).cast<double>().normalized();
+      normal_part += std::abs(v.dot(p.normal));
+      down += v.y();
+      ++layered;
+      break;
+    }
+  }
+  std::printf(
+      "half bob under a full mask: %lld probes seen (right-half mask %lld, no maps %lld); %d of %d "
+      "facing scalp points layered, mean |v·n| %.3f, mean v.y %.3f\n",
+      (long long)stats.seen, (long long)right_stats.seen, (long long)no_maps.seen, layered, facing,
+      normal_part / std::max(1, layered), down / std::max(1, layered));
+  EXPECT_GT(stats.seen, stats.probes / 20);
+  EXPECT_GT(facing, 60);
+  EXPECT_GT(layered, facing * 9 / 10);
+  EXPECT_LT(normal_part / layered, 0.08);        // in the tangent plane
+  EXPECT_LT(down / layered, -0.6);               // the photo's "down", projected onto it
+  EXPECT_LT(right_stats.seen, stats.seen / 20);  // the left half is not hair in this photo
+  EXPECT_EQ(no_maps.seen, 0);
+  options.cover_seen = false;
+  CoverCrown(options, half, x.bust, &stats, &seen_maps);
+  EXPECT_EQ(stats.seen, 0);
+  CrownCoverOptions bad;
+  bad.seen_normal_z = 1.5;
+  EXPECT_THROW(CoverCrown(bad, x.weak, x.bust), InvalidArgument);
+  const Maps three(3, s, s);
+  EXPECT_THROW(CoverCrown({}, x.weak, x.bust, nullptr, &three), InvalidArgument);
 }
 
 }  // namespace

@@ -57,6 +57,23 @@ void WarpFieldWithImageMap(const ImageWarpOptions& options, const Maps& maps,
   });
 }
 
+// True when the strand begins in a voxel that the crown cover added: within 2 voxels of its root
+// along its first segment, `covered` is occupied and `volume` is not.
+bool StartsInAddedLayer(const Strand& strand, const Volume& volume, const Volume& covered) {
+  if (strand.size() < 2) return false;
+  const VoxelGrid grid(volume.depth, volume.height, volume.width);
+  const Eigen::Vector3d root = strand[0].cast<double>();
+  const Eigen::Vector3d along = (strand[1] - strand[0]).cast<double>().normalized();
+  bool in_volume = false, in_covered = false;
+  for (double t : {0.5, 1.0, 1.5, 2.0}) {
+    int d, h, w;
+    if (!grid.PointToIndex(root + t * grid.step() * along, &d, &h, &w)) continue;
+    in_volume |= volume.Occupied(d, h, w);
+    in_covered |= covered.Occupied(d, h, w);
+  }
+  return in_covered && !in_volume;
+}
+
 }  // namespace
 
 void ImageWarpOptions::Check() const {
@@ -115,20 +132,22 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   }
   Stopwatch stopwatch;
   CrownCoverStats crown_stats;
-  const Volume covered = CoverCrown(options.crown, volume, bust, &crown_stats);
+  const bool front_view = maps && maps->channels >= 4;  // mask, directions and bust depth
+  const Volume covered =
+      CoverCrown(options.crown, volume, bust, &crown_stats, front_view ? maps : nullptr);
   RoughShape shape = BuildRoughShape(options.rough_shape, covered);
   const double t_shape = stopwatch.Lap();
   GrowthField field = BuildGrowthField(options.field, covered, shape);
   if (maps && options.image_warp.enabled)
     WarpFieldWithImageMap(options.image_warp, *maps, shape, &field);
   const double t_field = stopwatch.Lap();
-  // The hidden back adds roots rather than taking them from the hair the photo shows (growth
-  // spreads strand_count roots over the covered scalp): the count grows with the covered scalp,
-  // at most twice, so the front keeps its density and its silhouette.
+  // The hidden back and the seen scalp add roots rather than taking them from the hair the
+  // volume holds (growth spreads strand_count roots over the covered scalp): the count grows with
+  // the covered scalp, at most twice, so the front keeps its density and its silhouette.
   GrowthOptions growth = options.growth;
-  if (crown_stats.back > 0) {
+  if (crown_stats.back + crown_stats.seen > 0) {
     const double before = std::max<int64_t>(1, crown_stats.covered + crown_stats.enclosed);
-    const double factor = std::min(2.0, (before + crown_stats.back) / before);
+    const double factor = std::min(2.0, (before + crown_stats.back + crown_stats.seen) / before);
     growth.strand_count = static_cast<int>(std::min(1e6, std::round(growth.strand_count * factor)));
   }
   GrowthStats stats;
@@ -137,13 +156,23 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   if (maps && options.deform.enabled)
     deform_stats = DeformStrandsToImage(options.deform, *maps, shape, &bust, &hair);
   FitStats fit_stats;
-  if (maps && maps->channels >= 4 && options.fit.enabled)
+  if (front_view && options.fit.enabled)
     fit_stats = FitStrandsToMask(options.fit, *maps, bust, &hair);
   FillStats fill_stats;
-  if (maps && maps->channels >= 4 && options.fill.enabled)
-    fill_stats = FillBareMask(options.fill, *maps, bust, &hair);
+  if (front_view && options.fill.enabled) {
+    // The fill traces the photo's orientation where the volume's own hair leaves the mask bare;
+    // the strands the crown cover's layer grew (their start in an added voxel) follow the smoothed
+    // field and do not count as that cover.
+    HairModel own;
+    for (const Strand& strand : hair.strands)
+      if (!StartsInAddedLayer(strand, volume, covered)) own.strands.push_back(strand);
+    const size_t kept = own.strands.size();
+    fill_stats = FillBareMask(options.fill, *maps, bust, &own);
+    for (size_t i = kept; i < own.strands.size(); ++i)
+      hair.strands.push_back(std::move(own.strands[i]));
+  }
   TrimStats trim_stats;
-  if (maps && maps->channels >= 4 && options.trim.enabled)
+  if (front_view && options.trim.enabled)
     trim_stats = TrimStrandsToMask(options.trim, *maps, &hair);
   SynthesisResult result{std::move(hair), shape,     stats,      crown_stats,
                          deform_stats,    fit_stats, fill_stats, trim_stats};

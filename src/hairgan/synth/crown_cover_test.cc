@@ -231,5 +231,52 @@ TEST(CrownCover, ScalpThePhotoShowsUnderHairGetsThePhotosDirection) {
   EXPECT_THROW(CoverCrown({}, x.weak, x.bust, nullptr, &three), InvalidArgument);
 }
 
+TEST(CrownCover, TheFillStillTracesThePhotoOverTheSeenLayer) {
+  // The half bob under a photo whose mask is hair over the top of the head: the seen layer grows
+  // strands over the bare half, and the fill (fill_mask.h) still finds that half's mask bare,
+  // because only the volume's own strands count as its cover, so the photo's directions are
+  // traced there too.
+  const WeakCrown x;
+  Volume half = x.full;
+  const VoxelGrid grid(GetPreset("cpu"));
+  for (int d = 0; d < grid.depth(); ++d)
+    for (int h = 0; h < grid.height(); ++h)
+      for (int w = 0; w < grid.width(); ++w)
+        if (grid.VoxelCenter(d, h, w).x() > 0)
+          for (int c = 0; c < 3; ++c) half.at(c, d, h, w) = 0;
+  const int s = 128;
+  const std::vector<float> depth = BustDepthMap(x.bust, s);
+  // The mask: the head above the brows.
+  const ImageCamera camera(s);
+  std::vector<uint8_t> head(static_cast<size_t>(s) * s, 0);
+  for (int v = 0; v < s; ++v)
+    for (int u = 0; u < s; ++u) {
+      const size_t i = static_cast<size_t>(v) * s + u;
+      head[i] = depth[i] > 0 && camera.PixelCenter(u, v).y() > 1.79;
+    }
+  const Maps maps = synth_test::MaskMaps(head, depth, s);
+  SynthesisOptions options;
+  options.growth.strand_count = 2000;
+  options.growth.points_per_strand = 30;
+  options.trim.enabled = false;
+  options.crown.cover_back = false;
+  const SynthesisResult seen = SynthesizeHair(options, half, x.bust, &maps);
+  options.crown.cover_seen = false;
+  const SynthesisResult unseen = SynthesizeHair(options, half, x.bust, &maps);
+  std::printf(
+      "half bob, head-top mask: %lld probes seen; fill: %lld bare pixels, %lld strands (without "
+      "the seen layer %lld, %lld); strands %zu and %zu\n",
+      (long long)seen.crown_stats.seen, (long long)seen.fill_stats.bare_pixels,
+      (long long)seen.fill_stats.strands_added, (long long)unseen.fill_stats.bare_pixels,
+      (long long)unseen.fill_stats.strands_added, seen.hair.strands.size(),
+      unseen.hair.strands.size());
+  EXPECT_GT(seen.crown_stats.seen, seen.crown_stats.probes / 20);
+  // The seen layer changes the field, and with it the volume's own strands, so the bare mask is
+  // not quite the same; counting the layer's strands as cover left 98 of 279 bare pixels.
+  EXPECT_GT(unseen.fill_stats.bare_pixels, 150);
+  EXPECT_GT(seen.fill_stats.bare_pixels, unseen.fill_stats.bare_pixels / 2);
+  EXPECT_GT(seen.hair.strands.size(), unseen.hair.strands.size());  // the layer's own strands
+}
+
 }  // namespace
 }  // namespace hairgan

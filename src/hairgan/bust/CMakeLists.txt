@@ -1,5 +1,6 @@
 add_library(hairgan_bust
   bust.cc
+  cranium_map.cc
   marching_tets.cc
   mesh_distance.cc
   obj_mesh.cc

@@ -53,6 +53,9 @@ void BustOptions::Check() const {
   CheckArgument(cranium_width_scale > 0.8 && cranium_width_scale <= 1.0,
                 "BustOptions: cranium_width_scale must lie in (0.8, 1], got " +
                     std::to_string(cranium_width_scale));
+  CheckArgument(std::abs(cranium_shift_x) <= 0.03,
+                "BustOptions: cranium_shift_x must lie in [-0.03, 0.03] m, got " +
+                    std::to_string(cranium_shift_x));
   CheckArgument(cranium_narrow_bottom_y < cranium_narrow_top_y,
                 "BustOptions: need cranium_narrow_bottom_y < cranium_narrow_top_y (got " +
                     std::to_string(cranium_narrow_bottom_y) + ", " +
@@ -214,6 +217,7 @@ bool SameOptions(const BustOptions& a, const BustOptions& b) {
          a.head_back_z == b.head_back_z && a.shoulder_half_width == b.shoulder_half_width &&
          a.shoulder_y == b.shoulder_y && a.cut_y == b.cut_y &&
          a.mesh_resolution == b.mesh_resolution && a.cranium_width_scale == b.cranium_width_scale &&
+         a.cranium_shift_x == b.cranium_shift_x &&
          a.cranium_narrow_bottom_y == b.cranium_narrow_bottom_y &&
          a.cranium_narrow_top_y == b.cranium_narrow_top_y;
 }

@@ -57,10 +57,14 @@ struct BustOptions {
   double mesh_resolution = 0.004;     // m, edge length target of the generated mesh
   // Width of the cranium above the ears, as a fraction of the USC head's, (0.8, 1]: x is scaled
   // by it above cranium_narrow_top_y and by 1 at and below cranium_narrow_bottom_y (a smoothstep
-  // between), so the face below the brows, the landmarks used for alignment and the ears keep
-  // their place. A photo whose head, hair included, is no wider than the bare USC cranium at the
-  // temples gets a narrower one (photo/cranium_fit.h); training uses 1.
+  // between; bust/cranium_map.h), so the face below the brows, the landmarks used for alignment and
+  // the ears keep their place. A photo whose head, hair included, is no wider than the bare USC
+  // cranium at the temples gets a narrower one (photo/cranium_fit.h); training uses 1.
   double cranium_width_scale = 1.0;
+  // Sideways shift of the cranium above the ears (m, [-0.03, 0.03]; +x = the subject's left),
+  // blended in like the width (bust/cranium_map.h): a photo's head off the bust's centre line
+  // (photo/cranium_fit.h); training uses 0.
+  double cranium_shift_x = 0.0;
   double cranium_narrow_bottom_y = 1.765;  // m, reference head (ear tops ≈ 1.77, brows ≈ 1.78)
   double cranium_narrow_top_y = 1.805;     // m, reference head (the temples)
   void Check() const;                      // throws InvalidArgument on an impossible configuration

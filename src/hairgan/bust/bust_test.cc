@@ -591,6 +591,11 @@ TEST(BustOptions, Checked) {
   EXPECT_THROW(o.Check(), InvalidArgument);
   o.cranium_width_scale = 1.01;
   EXPECT_THROW(o.Check(), InvalidArgument);
+  o = BustOptions{};
+  o.cranium_shift_x = -0.03;
+  EXPECT_NO_THROW(o.Check());
+  o.cranium_shift_x = 0.031;
+  EXPECT_THROW(o.Check(), InvalidArgument);
   EXPECT_THROW(BustDepthMap(Default(), 0), InvalidArgument);
 }
 
@@ -647,6 +652,50 @@ TEST(BustProcedural, NarrowerCraniumKeepsTheFace) {
   EXPECT_LT(worst, 4e-4);
   EXPECT_LT(b.ScalpArea(), a.ScalpArea());
   EXPECT_GT(b.ScalpArea(), 0.9 * a.ScalpArea());
+}
+
+TEST(BustProcedural, ShiftedCraniumKeepsTheFace) {
+  // cranium_shift_x moves the cranium above the ears sideways, narrowed or not, and nothing below
+  // the ears.
+  BustOptions o;
+  o.cranium_shift_x = 0.02;
+  o.cranium_width_scale = 0.9;
+  o.mesh_resolution = 0.008;
+  const Bust b = Bust::Procedural(o);
+  BustOptions narrow_only = o;
+  narrow_only.cranium_shift_x = 0;
+  const Bust n = Bust::Procedural(narrow_only);
+  const Bust& a = Default();
+  auto edge = [](const Bust& bust, double y, double side) {
+    double x = 0;
+    for (double z = -0.1; z <= 0.1; z += 0.002)
+      x = std::max(x, side * Hit(bust, {side * 0.5, y, z}, {-side, 0, 0}).x());
+    return side * x;
+  };
+  for (double y : {1.81, 1.83, 1.85})
+    for (double side : {-1.0, 1.0})  // both edges move by the shift
+      EXPECT_NEAR(edge(b, y, side), edge(n, y, side) + 0.02, 1.5e-3)
+          << "y = " << y << ", side " << side;
+  for (double y : {1.62, 1.68, 1.72, 1.75})  // jaw, cheeks, ears, eyes
+    for (double side : {-1.0, 1.0})
+      EXPECT_NEAR(edge(b, y, side), edge(a, y, side), 2e-3) << "y = " << y << ", side " << side;
+  // The landmarks used for alignment keep their place; the brows move by at most 8 mm (a third of
+  // the way into the blend).
+  const std::vector<Vector3d> la = a.Landmarks(), lb = b.Landmarks();
+  for (int i = 0; i < 68; ++i)
+    EXPECT_LT((la[i] - lb[i]).norm(), i >= 17 && i <= 26 ? 8e-3 : 1e-3) << "landmark " << i;
+  // Distances near the moved surface are distances, and roots lie on it.
+  const double temple = edge(b, 1.83, 1);
+  EXPECT_NEAR(b.SignedDistance({temple + 0.003, 1.83, -0.01}), 0.003, 3e-4);
+  EXPECT_NEAR(b.SignedDistance({0.02, 1.890, -0.008}), a.SignedDistance({0, 1.890, -0.008}), 3e-4);
+  double worst = 0;
+  for (const ScalpPoint& s : b.SampleScalp(200, 5)) {
+    EXPECT_NEAR(b.SignedDistance(s.position), 0, 5e-4);
+    worst = std::max(worst, std::abs(b.SignedDistance(s.position + 0.003 * s.normal) - 0.003));
+  }
+  std::printf("shifted cranium: distance 3 mm out off by at most %.2f mm\n", 1000 * worst);
+  EXPECT_LT(worst, 5e-4);
+  EXPECT_FALSE(b.SharesShapeWith(n));
 }
 
 }  // namespace

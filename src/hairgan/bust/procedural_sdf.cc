@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hairgan/bust/cranium_map.h"
+
 namespace hairgan::bust_internal {
 
 namespace {
@@ -191,25 +193,18 @@ ProceduralSdf::ProceduralSdf(const BustOptions& options) : o_(options) {
   body_top_ = o_.chin_y + 0.0715 + 0.07;  // above the neck cone's top cap
 }
 
-double ProceduralSdf::CraniumScale(double y_ref, double* slope) const {
-  const double k = o_.cranium_width_scale;
-  const double h = o_.cranium_narrow_top_y - o_.cranium_narrow_bottom_y;
-  const double t = std::clamp((y_ref - o_.cranium_narrow_bottom_y) / h, 0.0, 1.0);
-  if (slope) *slope = (k - 1) * 6 * t * (1 - t) / h;
-  return 1 + (k - 1) * t * t * (3 - 2 * t);
-}
-
 double ProceduralSdf::DistanceScale(const Vector3d& q, double d_ref) const {
-  if (o_.cranium_width_scale == 1.0) return min_scale_;
-  // The reference point of p is q = (x / k(y), y, z), whose Jacobian in (x, y) is
-  // J = [[1/k, −x·k'/k²], [0, 1]] (x·k'/k² = q.x·k'/k). Far from the surface the reference
+  if (o_.cranium_width_scale == 1.0 && o_.cranium_shift_x == 0.0) return min_scale_;
+  // The reference point of p is q = ((x − c(y)) / k(y), y, z) (cranium_map.h), whose Jacobian in
+  // (x, y) is J = [[1/k, −(q.x·k' + c')/k], [0, 1]]. Far from the surface the reference
   // distance is divided by J's spectral norm, a bound on how much J stretches any direction (a
   // lower bound on the distance, safe for sphere tracing). Near it, it is divided by |Jᵀ·n|, the
   // stretch along the surface normal n, which makes it the distance to first order; n is taken
   // from the cranium ellipsoid (the narrowed part), blended to the bound over 2 cm.
-  double slope = 0;
-  const double k = CraniumScale(q.y(), &slope);
-  const double a = 1 / k, b = q.x() * slope / k;
+  double slope = 0, shift_slope = 0;
+  const double k = CraniumScaleAt(o_, q.y(), &slope);
+  CraniumShiftAt(o_, q.y(), &shift_slope);
+  const double a = 1 / k, b = (q.x() * slope + shift_slope) / k;
   const double tr = a * a + b * b + 1;
   const double bound = std::sqrt(0.5 * (tr + std::sqrt(std::max(tr * tr - 4 * a * a, 0.0))));
   const Vector3d n = (q - kCraniumCentre).cwiseQuotient(kCraniumRadii.cwiseProduct(kCraniumRadii));
@@ -224,13 +219,12 @@ double ProceduralSdf::DistanceScale(const Vector3d& q, double d_ref) const {
 }
 
 Vector3d ProceduralSdf::FromReference(const Vector3d& q) const {
-  const Vector3d w(q.x() * CraniumScale(q.y()), q.y(), q.z());
+  const Vector3d w = CraniumFitMap(o_, q);
   return anchor_ + scale_.cwiseProduct(w - anchor_ref_);
 }
 Vector3d ProceduralSdf::ToReference(const Vector3d& p) const {
   Vector3d q = anchor_ref_ + (p - anchor_).cwiseQuotient(scale_);
-  q.x() /= CraniumScale(q.y());
-  return q;
+  return CraniumFitUnmap(o_, q);
 }
 
 // The primitives were fitted (least squares of the distance, Levenberg–Marquardt) to 238 vertices

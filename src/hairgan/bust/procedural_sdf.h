@@ -45,8 +45,6 @@ class ProceduralSdf {
 
  private:
   double HeadReference(const Eigen::Vector3d& q, bool ears, bool* near_ear) const;
-  // The cranium's x scale k at a reference height (BustOptions::cranium_width_scale), and dk/dy.
-  double CraniumScale(double y_ref, double* slope = nullptr) const;
   // Reference-head distance d_ref at reference point q → model-space distance: the factor
   // (min_scale_ over the stretch of the cranium's narrowing there).
   double DistanceScale(const Eigen::Vector3d& q, double d_ref) const;

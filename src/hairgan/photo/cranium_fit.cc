@@ -25,6 +25,12 @@ void CraniumFitOptions::Check() const {
   CheckArgument(
       min_scale > 0.8 && min_scale <= 1,
       "CraniumFitOptions: min_scale must lie in (0.8, 1], got " + std::to_string(min_scale));
+  CheckArgument(
+      max_shift_m >= 0 && max_shift_m <= 0.03,
+      "CraniumFitOptions: max_shift_m must lie in [0, 0.03], got " + std::to_string(max_shift_m));
+  CheckArgument(min_hair_for_shift >= 0 && min_hair_for_shift <= 1,
+                "CraniumFitOptions: min_hair_for_shift must lie in [0, 1], got " +
+                    std::to_string(min_hair_for_shift));
 }
 
 namespace {
@@ -38,8 +44,9 @@ double Median(std::vector<double> v) {
 // Distances (pixels) along one side of a row, from the head's centre line outward.
 struct SideWalk {
   bool measured = false;
-  double bust = 0;     // the last step inside the bust silhouette, contiguous from the centre
-  double outline = 0;  // the outline's edge: its last step before a gap beyond the bust
+  double bust = 0;           // the last step inside the bust silhouette, contiguous from the centre
+  double outline = 0;        // the outline's edge: its last step before a gap beyond the bust
+  int inside = 0, hair = 0;  // steps inside the bust, and of them on the hair mask
 };
 
 }  // namespace
@@ -87,7 +94,11 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
     SideWalk w;
     size_t i = 0;
     double t = 0;
-    while (pixel(centre + sign * t * dir, &i) && bust_depth[i] > 0) t += step;
+    while (pixel(centre + sign * t * dir, &i) && bust_depth[i] > 0) {
+      ++w.inside;
+      w.hair += !mask.empty() && mask[i] != 0;
+      t += step;
+    }
     if (t == 0) return w;
     w.bust = t - step;
     // The outline's edge: the last outline pixel before a gap of more than kGap pixels beyond the
@@ -104,13 +115,16 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
     return w;
   };
 
-  std::vector<double> scales, right_margins, left_margins;
+  std::vector<double> scales, shifts, right_margins, left_margins;
+  int inside = 0, on_hair = 0;
   for (int k = 0; k < options.rows; ++k) {
     const double y = options.rows == 1 ? 0.5 * (options.bottom_y + options.top_y)
                                        : options.bottom_y + (options.top_y - options.bottom_y) * k /
                                                                 (options.rows - 1);
     const Vector2d centre = camera.PointToPixel(pose * Vector3d(0, y, centre_z));
     const SideWalk right = walk(centre, -1), left = walk(centre, +1);  // subject's right = −x
+    inside += right.inside + left.inside;
+    on_hair += right.hair + left.hair;
     if (!right.measured && !left.measured) continue;
     const double half = 0.5 * (right.bust + left.bust);
     if (half <= 0) continue;
@@ -122,12 +136,28 @@ CraniumFit FitCranium(const CraniumFitOptions& options, const Bust& posed_bust,
                           : right.measured                ? margin_right
                                                           : margin_left;
     scales.push_back(1 - std::max(0.0, hair - margin) / half);
+    // The head's place: a side with less than `hair` beside the bust takes what the other side has
+    // beyond the mean, up to `hair` (a head off the bust's centre line). Moving the cranium by c
+    // along x changes the right margin by +c and the left by −c.
+    if (right.measured && left.measured) {
+      const double lacking = hair - std::min(margin_right, margin_left);
+      const double offset = 0.5 * (margin_left - margin_right);  // the outline's centre, along x
+      shifts.push_back(lacking > 0 ? std::copysign(std::min(std::abs(offset), lacking), offset)
+                                   : 0);
+    }
     if (right.measured) right_margins.push_back(margin_right * camera.pixel_size());
     if (left.measured) left_margins.push_back(margin_left * camera.pixel_size());
   }
   fit.rows_measured = static_cast<int>(scales.size());
   if (scales.empty()) return fit;
   fit.scale = std::clamp(Median(scales), options.min_scale, 1.0);
+  // The cranium moves only under hair: where the mask leaves most of the bust's rows bare (a bald
+  // head, a cap), the outline is not the hair's and the moved cranium would show. Image pixels
+  // along the projected x axis → metres along the bust's x axis.
+  fit.hair_on_bust = inside > 0 ? double(on_hair) / inside : 0;
+  if (!shifts.empty() && fit.hair_on_bust >= options.min_hair_for_shift)
+    fit.shift_m = std::clamp(Median(shifts) * camera.pixel_size() / across.norm(),
+                             -options.max_shift_m, options.max_shift_m);
   if (!right_margins.empty()) fit.margin_right_m = Median(right_margins);
   if (!left_margins.empty()) fit.margin_left_m = Median(left_margins);
   return fit;
@@ -145,13 +175,22 @@ std::string DescribeCraniumFit(const CraniumFit& fit) {
   std::snprintf(margins, sizeof(margins),
                 "the head in the photo leaves %s / %s beside the bust's temples, right / left",
                 side(fit.margin_right_m).c_str(), side(fit.margin_left_m).c_str());
-  char line[256];
-  if (fit.scale < 1)
-    std::snprintf(line, sizeof(line), "bust cranium: %.3f of the USC head's width (%s)", fit.scale,
-                  margins);
-  else
-    std::snprintf(line, sizeof(line), "bust cranium: as given (%s)", margins);
+  char width[64] = "", shift[64] = "";
+  if (fit.scale < 1) std::snprintf(width, sizeof(width), "%.3f of the USC head's width", fit.scale);
+  if (fit.shift_m != 0)
+    std::snprintf(shift, sizeof(shift), "%smoved %.1f mm to the %s", fit.scale < 1 ? ", " : "",
+                  1000 * std::abs(fit.shift_m), fit.shift_m > 0 ? "left" : "right");
+  char line[320];
+  std::snprintf(line, sizeof(line), "bust cranium: %s%s%s (%s)", width, shift,
+                fit.scale < 1 || fit.shift_m != 0 ? "" : "as given", margins);
   return line;
+}
+
+BustOptions FittedBustOptions(const CraniumFit& fit) {
+  BustOptions o;
+  o.cranium_width_scale = fit.scale;
+  o.cranium_shift_x = fit.shift_m;
+  return o;
 }
 
 }  // namespace hairgan

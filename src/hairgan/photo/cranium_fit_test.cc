@@ -100,6 +100,26 @@ TEST(CraniumFit, TheHeadsWidthCountsNotItsPlace) {
   EXPECT_GT(shifted.scale, 0.99);
   EXPECT_NEAR(shifted.margin_right_m, 0, 1.5 * px);
   EXPECT_NEAR(shifted.margin_left_m, 2 * hair * px, 1.5 * px);
+  // Without a hair mask over the bust the outline may be a cap's or a bald head's: no move.
+  EXPECT_EQ(shifted.hair_on_bust, 0);
+  EXPECT_EQ(shifted.shift_m, 0);
+  // Under hair (the mask covers the bust), the cranium moves 8 mm to the subject's left, where the
+  // outline has room: 8 mm each side then.
+  const std::vector<uint8_t> hair_mask = ToMask(Outline(0));
+  const CraniumFit moved = FitCranium({}, Default(), Depth(), Outline(0, 2 * hair), hair_mask, {});
+  EXPECT_GT(moved.hair_on_bust, 0.95);
+  EXPECT_NEAR(moved.shift_m, hair * px, 1.5 * px);
+  EXPECT_GT(moved.scale, 0.99);
+  EXPECT_NE(DescribeCraniumFit(moved).find("moved 8."), std::string::npos)
+      << DescribeCraniumFit(moved);
+  // Mirrored: to the right. At most max_shift_m. A centred outline: no move.
+  EXPECT_NEAR(FitCranium({}, Default(), Depth(), Outline(2 * hair, 0), hair_mask, {}).shift_m,
+              -hair * px, 1.5 * px);
+  CraniumFitOptions small;
+  small.max_shift_m = 0.003;
+  EXPECT_NEAR(FitCranium(small, Default(), Depth(), Outline(0, 2 * hair), hair_mask, {}).shift_m,
+              0.003, 1e-9);
+  EXPECT_NEAR(FitCranium({}, Default(), Depth(), Outline(0), hair_mask, {}).shift_m, 0, 1e-9);
   // A stray blob 3 cm out beyond a gap is not the head's edge.
   Image blob = Outline(0);
   for (int v = 0; v < kSize; ++v)
@@ -161,6 +181,12 @@ TEST(CraniumFit, OptionsAndShapesChecked) {
   EXPECT_THROW(o.Check(), InvalidArgument);
   o = CraniumFitOptions{};
   o.bottom_y = 1.78;  // inside the bust's narrowing ramp
+  EXPECT_THROW(o.Check(), InvalidArgument);
+  o = CraniumFitOptions{};
+  o.max_shift_m = 0.031;
+  EXPECT_THROW(o.Check(), InvalidArgument);
+  o = CraniumFitOptions{};
+  o.min_hair_for_shift = 1.1;
   EXPECT_THROW(o.Check(), InvalidArgument);
   EXPECT_THROW(FitCranium({}, Default(), Depth(), Image(kSize / 2, kSize / 2, 1), {}, {}),
                InvalidArgument);

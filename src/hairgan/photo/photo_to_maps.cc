@@ -129,10 +129,9 @@ PhotoResult PhotoToMaps(const PhotoOptions& options, const std::string& photo_pa
   if (options.cranium.enabled && bust.SharesShapeWith(Bust::Procedural())) {
     r.cranium =
         FitCranium(options.cranium, r.posed_bust, r.bust_depth, r.person, r.mask, r.coverage);
-    if (r.cranium.scale < 1) {
-      BustOptions fitted;
-      fitted.cranium_width_scale = r.cranium.scale;
-      r.posed_bust = PoseBust(r.alignment.pose, Bust::Procedural(fitted).Posed(bust.pose()));
+    if (r.cranium.Fitted()) {
+      r.posed_bust = PoseBust(r.alignment.pose,
+                              Bust::Procedural(FittedBustOptions(r.cranium)).Posed(bust.pose()));
       r.fitted_x = EncodeMaps(r.directions, r.mask, BustDepthMap(r.posed_bust, s));
     }
   }

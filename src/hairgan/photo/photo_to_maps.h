@@ -12,7 +12,7 @@
 //   aligned image, mask ──EstimateOrientation──ResolveAmbiguity(growth prior)──DiffuseDirections──
 //     EncodeMaps(depth)──► X [4, S, S]
 //   person matte (or mask), posed bust ──FitCranium (cranium_fit.h; the procedural bust only)──►
-//     posed bust with a narrower cranium, SynthesisMaps() (X with its depth) for the synthesis
+//     posed bust with a narrower or moved cranium, SynthesisMaps() (X with its depth) for synthesis
 // The orientation chain and its options are those of the training pairs (dataset/pairs.cc), so
 // photo X and training X are computed alike; only the ambiguity reference differs (the strand
 // directions there, the growth prior here). The training pairs draw 3 to 5 orientation
@@ -91,7 +91,7 @@ struct PhotoResult {
   // The bust after the head rotation, its cranium fitted to the photo (`cranium`): what the hair is
   // grown on and shown with.
   Bust posed_bust;
-  CraniumFit cranium;  // scale 1: the bust as given
+  CraniumFit cranium;  // scale 1, shift 0: the bust as given
   // S·S depth map of the posed bust as given, before the cranium fit (= X channel 3: the network
   // sees the bust it was trained with).
   std::vector<float> bust_depth;

@@ -14,6 +14,7 @@
 #include "hairgan/pipeline/model_lookup.h"
 #include "hairgan/render/render.h"
 #include "hairgan/render/views.h"
+#include "hairgan/synth/warp_volume.h"
 #include "hairgan/viewer/viewer.h"
 
 namespace hairgan {
@@ -70,8 +71,15 @@ void SynthesizeReconstruction(const ReconstructOptions& options, const std::stri
                               Reconstruction* out) {
   Reconstruction& r = *out;
   const Stopwatch stopwatch;
-  SynthesisResult synthesis = SynthesizeHair(options.synthesis, r.volume, r.photo.posed_bust,
-                                             &r.photo.SynthesisMaps(), volume_name);
+  // The network predicts the hair of the training bust and the hair is grown on the bust fitted
+  // to the photo: the volume moves with its cranium (synth/warp_volume.h).
+  const bool warp = r.photo.cranium.Fitted();
+  const Volume fitted = warp ? WarpVolumeToCranium(r.volume, r.photo.posed_bust.pose(),
+                                                   FittedBustOptions(r.photo.cranium))
+                             : Volume();
+  SynthesisResult synthesis =
+      SynthesizeHair(options.synthesis, warp ? fitted : r.volume, r.photo.posed_bust,
+                     &r.photo.SynthesisMaps(), volume_name);
   r.hair = std::move(synthesis.hair);
   r.growth = synthesis.stats;
   r.deform = synthesis.deform_stats;

@@ -212,6 +212,8 @@ std::vector<std::string> WriteReconstruction(const OutputOptions& options, const
     report["warnings"] = r.photo.warnings;
     const CraniumFit& cranium = r.photo.cranium;
     report["cranium"] = {{"width_scale", cranium.scale},
+                         {"shift_m", cranium.shift_m},
+                         {"hair_on_bust", cranium.hair_on_bust},
                          {"rows_measured", cranium.rows_measured},
                          {"margin_right_m", cranium.margin_right_m},
                          {"margin_left_m", cranium.margin_left_m}};

@@ -11,9 +11,11 @@
 // cranium is narrowed (BustOptions::cranium_width_scale) until they do, within [min_scale, 1];
 // where one side leaves less than `hair_m` and the other more, the cranium moves towards the other
 // (BustOptions::cranium_shift_x) by up to half their difference, until the first has `hair_m`,
-// within ±max_shift_m (a head off the bust's centre line). The face, the landmarks used for
-// alignment and the ears keep their place (bust/cranium_map.h); the predicted volume moves with
-// the cranium (synth/warp_volume.h).
+// within ±max_shift_m (a head off the bust's centre line), when the hair mask covers at least
+// min_hair_for_shift of the bust along the rows (over a bald head or a cap the outline is not the
+// hair's, and the moved cranium would show). The face, the landmarks used for alignment and the
+// ears keep their place (bust/cranium_map.h); the predicted volume moves with the cranium
+// (synth/warp_volume.h).
 //
 //   aligned outline (S × S) ─┐
 //   posed bust, its depth ───┴─► per row: margin = outline edge − bust edge (m), each side

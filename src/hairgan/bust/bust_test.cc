@@ -614,6 +614,27 @@ TEST(BustProcedural, SharedAndConfigurable) {
   EXPECT_NEAR(Hit(b, {0.6, 1.45, -0.025}, {-1, 0, 0}).x(), 0.25, 0.006);
 }
 
+// The head's outermost x at height y on one side (side +1: the subject's left, −1: the right),
+// over the depths z in [−0.1, 0.1] m; |x| is the half-width there.
+double SideEdge(const Bust& bust, double y, double side) {
+  double x = 0;
+  for (double z = -0.1; z <= 0.1; z += 0.002)
+    x = std::max(x, side * Hit(bust, {side * 0.5, y, z}, {-side, 0, 0}).x());
+  return side * x;
+}
+double HalfWidth(const Bust& bust, double y, double side) { return side * SideEdge(bust, y, side); }
+
+// Over 200 scalp roots, which must lie on the surface (within 0.5 mm): the largest error of the
+// signed distance 3 mm out along the normal.
+double WorstDistanceOutsideTheScalp(const Bust& b) {
+  double worst = 0;
+  for (const ScalpPoint& s : b.SampleScalp(200, 5)) {
+    EXPECT_NEAR(b.SignedDistance(s.position), 0, 5e-4);
+    worst = std::max(worst, std::abs(b.SignedDistance(s.position + 0.003 * s.normal) - 0.003));
+  }
+  return worst;
+}
+
 TEST(BustProcedural, NarrowerCraniumKeepsTheFace) {
   // cranium_width_scale narrows the cranium above the ears and nothing below them.
   BustOptions o;
@@ -621,18 +642,12 @@ TEST(BustProcedural, NarrowerCraniumKeepsTheFace) {
   o.mesh_resolution = 0.008;
   const Bust b = Bust::Procedural(o);
   const Bust& a = Default();
-  auto half_width = [](const Bust& bust, double y, double side) {
-    double x = 0;
-    for (double z = -0.1; z <= 0.1; z += 0.002)
-      x = std::max(x, side * Hit(bust, {side * 0.5, y, z}, {-side, 0, 0}).x());
-    return x;
-  };
   for (double y : {1.81, 1.83, 1.85}) {
-    EXPECT_NEAR(half_width(b, y, 1) / half_width(a, y, 1), 0.88, 0.01) << "y = " << y;
-    EXPECT_NEAR(half_width(b, y, 1), half_width(b, y, -1), 1e-3) << "y = " << y;  // symmetric
+    EXPECT_NEAR(HalfWidth(b, y, 1) / HalfWidth(a, y, 1), 0.88, 0.01) << "y = " << y;
+    EXPECT_NEAR(HalfWidth(b, y, 1), HalfWidth(b, y, -1), 1e-3) << "y = " << y;  // symmetric
   }
   for (double y : {1.62, 1.68, 1.72, 1.75})  // jaw, cheeks, ears, eyes
-    EXPECT_NEAR(half_width(b, y, 1), half_width(a, y, 1), 2e-3) << "y = " << y;
+    EXPECT_NEAR(HalfWidth(b, y, 1), HalfWidth(a, y, 1), 2e-3) << "y = " << y;
   // The landmarks used for alignment (jaw, nose, eyes, mouth) keep their place; the brows (weight
   // 0 in the alignment) move in by at most 3 mm.
   const std::vector<Vector3d> la = a.Landmarks(), lb = b.Landmarks();
@@ -641,13 +656,9 @@ TEST(BustProcedural, NarrowerCraniumKeepsTheFace) {
   // Distances near the narrowed surface are distances (the top faces up, across the narrowing;
   // the temples face out, along it), and roots lie on the surface.
   EXPECT_NEAR(b.SignedDistance({0, 1.890, -0.008}), a.SignedDistance({0, 1.890, -0.008}), 1e-4);
-  const double temple = half_width(b, 1.83, 1);
+  const double temple = HalfWidth(b, 1.83, 1);
   EXPECT_NEAR(b.SignedDistance({temple + 0.003, 1.83, -0.01}), 0.003, 3e-4);
-  double worst = 0;
-  for (const ScalpPoint& s : b.SampleScalp(200, 5)) {
-    EXPECT_NEAR(b.SignedDistance(s.position), 0, 5e-4);
-    worst = std::max(worst, std::abs(b.SignedDistance(s.position + 0.003 * s.normal) - 0.003));
-  }
+  const double worst = WorstDistanceOutsideTheScalp(b);
   std::printf("narrowed cranium: distance 3 mm out off by at most %.2f mm\n", 1000 * worst);
   EXPECT_LT(worst, 4e-4);
   EXPECT_LT(b.ScalpArea(), a.ScalpArea());
@@ -666,33 +677,24 @@ TEST(BustProcedural, ShiftedCraniumKeepsTheFace) {
   narrow_only.cranium_shift_x = 0;
   const Bust n = Bust::Procedural(narrow_only);
   const Bust& a = Default();
-  auto edge = [](const Bust& bust, double y, double side) {
-    double x = 0;
-    for (double z = -0.1; z <= 0.1; z += 0.002)
-      x = std::max(x, side * Hit(bust, {side * 0.5, y, z}, {-side, 0, 0}).x());
-    return side * x;
-  };
   for (double y : {1.81, 1.83, 1.85})
     for (double side : {-1.0, 1.0})  // both edges move by the shift
-      EXPECT_NEAR(edge(b, y, side), edge(n, y, side) + 0.02, 1.5e-3)
+      EXPECT_NEAR(SideEdge(b, y, side), SideEdge(n, y, side) + 0.02, 1.5e-3)
           << "y = " << y << ", side " << side;
   for (double y : {1.62, 1.68, 1.72, 1.75})  // jaw, cheeks, ears, eyes
     for (double side : {-1.0, 1.0})
-      EXPECT_NEAR(edge(b, y, side), edge(a, y, side), 2e-3) << "y = " << y << ", side " << side;
+      EXPECT_NEAR(SideEdge(b, y, side), SideEdge(a, y, side), 2e-3)
+          << "y = " << y << ", side " << side;
   // The landmarks used for alignment keep their place; the brows move by at most 8 mm (a third of
   // the way into the blend).
   const std::vector<Vector3d> la = a.Landmarks(), lb = b.Landmarks();
   for (int i = 0; i < 68; ++i)
     EXPECT_LT((la[i] - lb[i]).norm(), i >= 17 && i <= 26 ? 8e-3 : 1e-3) << "landmark " << i;
   // Distances near the moved surface are distances, and roots lie on it.
-  const double temple = edge(b, 1.83, 1);
+  const double temple = SideEdge(b, 1.83, 1);
   EXPECT_NEAR(b.SignedDistance({temple + 0.003, 1.83, -0.01}), 0.003, 3e-4);
   EXPECT_NEAR(b.SignedDistance({0.02, 1.890, -0.008}), a.SignedDistance({0, 1.890, -0.008}), 3e-4);
-  double worst = 0;
-  for (const ScalpPoint& s : b.SampleScalp(200, 5)) {
-    EXPECT_NEAR(b.SignedDistance(s.position), 0, 5e-4);
-    worst = std::max(worst, std::abs(b.SignedDistance(s.position + 0.003 * s.normal) - 0.003));
-  }
+  const double worst = WorstDistanceOutsideTheScalp(b);
   std::printf("shifted cranium: distance 3 mm out off by at most %.2f mm\n", 1000 * worst);
   EXPECT_LT(worst, 5e-4);
   EXPECT_FALSE(b.SharesShapeWith(n));

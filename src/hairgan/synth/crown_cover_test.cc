@@ -129,17 +129,23 @@ TEST(CrownCover, HiddenBackGetsHairWhenTheTopHasIt) {
   EXPECT_EQ(cap.back, 0);
 }
 
-TEST(CrownCover, BareScalpAtAnOpenEdgeIsLeftAlone) {
-  // Hair on the subject's right half only (x < 0): the bare left half is bare scalp with hair on
-  // one side only, a hairline and not a hole, so it stays bare.
-  const WeakCrown x;
-  Volume half = x.full;
-  const VoxelGrid grid(GetPreset("cpu"));
+// The volume with the hair on the subject's left (x > 0) removed.
+Volume RightHalf(const Volume& full) {
+  Volume half = full;
+  const VoxelGrid grid(full.depth, full.height, full.width);
   for (int d = 0; d < grid.depth(); ++d)
     for (int h = 0; h < grid.height(); ++h)
       for (int w = 0; w < grid.width(); ++w)
         if (grid.VoxelCenter(d, h, w).x() > 0)
           for (int c = 0; c < 3; ++c) half.at(c, d, h, w) = 0;
+  return half;
+}
+
+TEST(CrownCover, BareScalpAtAnOpenEdgeIsLeftAlone) {
+  // Hair on the subject's right half only (x < 0): the bare left half is bare scalp with hair on
+  // one side only, a hairline and not a hole, so it stays bare.
+  const WeakCrown x;
+  const Volume half = RightHalf(x.full);
   // (The hidden back is a separate rule, HiddenBackGetsHairWhenTheTopHasIt; off here.)
   CrownCoverOptions enclosed_only;
   enclosed_only.cover_back = false;
@@ -170,13 +176,8 @@ TEST(CrownCover, ScalpThePhotoShowsUnderHairGetsThePhotosDirection) {
   // hair, so it gets the layer, along the photo's direction in the scalp's tangent plane. The
   // same volume under a mask of the right half only, or without maps, keeps its left half bare.
   const WeakCrown x;
-  Volume half = x.full;
+  const Volume half = RightHalf(x.full);
   const VoxelGrid grid(GetPreset("cpu"));
-  for (int d = 0; d < grid.depth(); ++d)
-    for (int h = 0; h < grid.height(); ++h)
-      for (int w = 0; w < grid.width(); ++w)
-        if (grid.VoxelCenter(d, h, w).x() > 0)
-          for (int c = 0; c < 3; ++c) half.at(c, d, h, w) = 0;
   const int s = 256;
   const std::vector<float> depth = BustDepthMap(x.bust, s);
   std::vector<uint8_t> everywhere(static_cast<size_t>(s) * s, 1), right(everywhere.size(), 0);
@@ -237,13 +238,7 @@ TEST(CrownCover, TheFillStillTracesThePhotoOverTheSeenLayer) {
   // because only the volume's own strands count as its cover, so the photo's directions are
   // traced there too.
   const WeakCrown x;
-  Volume half = x.full;
-  const VoxelGrid grid(GetPreset("cpu"));
-  for (int d = 0; d < grid.depth(); ++d)
-    for (int h = 0; h < grid.height(); ++h)
-      for (int w = 0; w < grid.width(); ++w)
-        if (grid.VoxelCenter(d, h, w).x() > 0)
-          for (int c = 0; c < 3; ++c) half.at(c, d, h, w) = 0;
+  const Volume half = RightHalf(x.full);
   const int s = 128;
   const std::vector<float> depth = BustDepthMap(x.bust, s);
   // The mask: the head above the brows.

@@ -15,6 +15,10 @@ double Blend(const BustOptions& o, double y, double* slope) {
 
 }  // namespace
 
+bool CraniumMapIsIdentity(const BustOptions& options) {
+  return options.cranium_width_scale == 1.0 && options.cranium_shift_x == 0.0;
+}
+
 double CraniumScaleAt(const BustOptions& options, double y, double* slope) {
   const double b = Blend(options, y, slope);
   if (slope) *slope *= options.cranium_width_scale - 1;

@@ -15,6 +15,9 @@
 
 namespace hairgan {
 
+// True when the options leave the cranium as it is (scale 1, no shift): the map is the identity.
+bool CraniumMapIsIdentity(const BustOptions& options);
+
 // k(y) and, when `slope` is given, dk/dy.
 double CraniumScaleAt(const BustOptions& options, double y, double* slope = nullptr);
 // c(y) (m) and, when `slope` is given, dc/dy.

@@ -194,7 +194,7 @@ ProceduralSdf::ProceduralSdf(const BustOptions& options) : o_(options) {
 }
 
 double ProceduralSdf::DistanceScale(const Vector3d& q, double d_ref) const {
-  if (o_.cranium_width_scale == 1.0 && o_.cranium_shift_x == 0.0) return min_scale_;
+  if (CraniumMapIsIdentity(o_)) return min_scale_;
   // The reference point of p is q = ((x − c(y)) / k(y), y, z) (cranium_map.h), whose Jacobian in
   // (x, y) is J = [[1/k, −(q.x·k' + c')/k], [0, 1]]. Far from the surface the reference
   // distance is divided by J's spectral norm, a bound on how much J stretches any direction (a

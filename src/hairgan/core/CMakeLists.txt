@@ -4,6 +4,7 @@ add_library(hairgan_core
   model_space.cc
   npy.cc
   pose.cc
+  resample_volume.cc
   progress.cc
   shipped_files.cc
   random.cc
@@ -19,7 +20,7 @@ set_source_files_properties(shipped_files.cc PROPERTIES COMPILE_DEFINITIONS
   "HAIRGAN_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\";HAIRGAN_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}\"")
 
 hairgan_add_test(hairgan_core_test
-  SOURCES model_space_test.cc npy_test.cc pose_test.cc shipped_files_test.cc core_misc_test.cc
+  SOURCES model_space_test.cc npy_test.cc pose_test.cc resample_volume_test.cc shipped_files_test.cc core_misc_test.cc
   LIBS hairgan_core)
 if(TARGET hairgan_core_test)
   target_compile_definitions(hairgan_core_test PRIVATE HAIRGAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -6,6 +6,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
+#include "hairgan/core/resample_volume.h"
 #include "hairgan/core/threads.h"
 
 namespace hairgan {
@@ -81,53 +82,11 @@ HairModel ApplyPose(const Pose& pose, const HairModel& hair) {
 Volume ApplyPose(const Pose& pose, const Volume& volume) {
   CheckArgument(volume.channels == 3,
                 "ApplyPose: volume must have 3 channels, got " + std::to_string(volume.channels));
-  const VoxelGrid grid(volume.depth, volume.height, volume.width);
-  const int D = volume.depth, H = volume.height, W = volume.width;
   const Eigen::Isometry3d inverse = pose.Transform().inverse();
-  const Eigen::Matrix3f linear = pose.Linear().cast<float>();
-  Volume out(3, D, H, W);
-  const size_t n = static_cast<size_t>(volume.VoxelCount());
-  ParallelFor(0, D, [&](int64_t d) {
-    for (int h = 0; h < H; ++h) {
-      for (int w = 0; w < W; ++w) {
-        // Continuous voxel coordinates of the source point, shifted so that centres are integers.
-        const Eigen::Vector3d c =
-            grid.PointToVoxel(inverse * grid.VoxelCenter(static_cast<int>(d), h, w)) -
-            Eigen::Vector3d::Constant(0.5);
-        const int w0 = static_cast<int>(std::floor(c.x())),
-                  h0 = static_cast<int>(std::floor(c.y())),
-                  d0 = static_cast<int>(std::floor(c.z()));
-        const float fw = static_cast<float>(c.x() - w0), fh = static_cast<float>(c.y() - h0),
-                    fd = static_cast<float>(c.z() - d0);
-        float occupancy = 0, best_weight = 0;
-        Eigen::Vector3f sum = Eigen::Vector3f::Zero(), best = Eigen::Vector3f::Zero();
-        for (int k = 0; k < 8; ++k) {
-          const int sw = w0 + (k & 1), sh = h0 + ((k >> 1) & 1), sd = d0 + ((k >> 2) & 1);
-          if (sw < 0 || sh < 0 || sd < 0 || sw >= W || sh >= H || sd >= D) continue;
-          if (!volume.Occupied(sd, sh, sw)) continue;
-          const float weight = ((k & 1) ? fw : 1 - fw) * (((k >> 1) & 1) ? fh : 1 - fh) *
-                               (((k >> 2) & 1) ? fd : 1 - fd);
-          const Eigen::Vector3f v = volume.Vector(sd, sh, sw);
-          occupancy += weight;
-          sum += weight * v;
-          if (weight > best_weight) {
-            best_weight = weight;
-            best = v;
-          }
-        }
-        if (occupancy < 0.5f) continue;
-        const float norm = sum.norm();
-        Eigen::Vector3f dir = norm > 0.1f * occupancy ? Eigen::Vector3f(sum / norm) : best;
-        dir = linear * dir;
-        dir.normalize();
-        const size_t i = (static_cast<size_t>(d) * H + h) * W + w;
-        out.data[i] = dir.x();
-        out.data[n + i] = dir.y();
-        out.data[2 * n + i] = dir.z();
-      }
-    }
+  const Eigen::Matrix3d linear = pose.Linear();
+  return ResampleVolume(volume, ResampleRule::kUnitOccupancy, [&](const Eigen::Vector3d& p) {
+    return ResampleSource{inverse * p, linear};
   });
-  return out;
 }
 
 }  // namespace hairgan

@@ -59,9 +59,10 @@ Pose RandomPose(Rng& rng, const PoseOptions& options = {});
 HairModel ApplyPose(const Pose& pose, const HairModel& hair);
 
 // An orientation volume [3, D, H, W] (any preset) moved by the pose: output voxel centre q takes
-// the sample of the input at Transform()⁻¹ q, trilinear in occupancy (occupied where the
-// interpolated occupancy ≥ 0.5) and in direction (interpolated vector normalised, then mapped by
-// Linear()); empty outside the input grid. Occupied output voxels hold unit vectors, others 0.
+// the sample of the input at Transform()⁻¹ q under resample_volume.h's kUnitOccupancy rule
+// (occupied where the interpolated occupancy ≥ 0.5; the interpolated direction normalised, then
+// mapped by Linear()); empty outside the input grid. Occupied output voxels hold unit vectors,
+// others 0.
 // Throws InvalidArgument when the volume does not have 3 channels or a valid grid shape.
 Volume ApplyPose(const Pose& pose, const Volume& volume);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "hairgan/bust/cranium_map.h"
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
 
@@ -182,9 +183,11 @@ std::string DescribeCraniumFit(const CraniumFit& fit) {
                   1000 * std::abs(fit.shift_m), fit.shift_m > 0 ? "left" : "right");
   char line[320];
   std::snprintf(line, sizeof(line), "bust cranium: %s%s%s (%s)", width, shift,
-                fit.scale < 1 || fit.shift_m != 0 ? "" : "as given", margins);
+                fit.Fitted() ? "" : "as given", margins);
   return line;
 }
+
+bool CraniumFit::Fitted() const { return !CraniumMapIsIdentity(FittedBustOptions(*this)); }
 
 BustOptions FittedBustOptions(const CraniumFit& fit) {
   BustOptions o;

@@ -59,7 +59,7 @@ struct CraniumFit {
   // subject's right (image left) and left side; NaN for a side never seen.
   double margin_right_m = std::numeric_limits<double>::quiet_NaN();
   double margin_left_m = std::numeric_limits<double>::quiet_NaN();
-  bool Fitted() const { return scale < 1 || shift_m != 0; }  // the bust is not as given
+  bool Fitted() const;  // the fitted bust is not the given one (bust/cranium_map.h)
 };
 
 // `posed_bust` is the aligned (procedural) bust and `bust_depth` its S × S depth map

@@ -4,9 +4,9 @@
 // whose cranium was fitted to the photo (photo/cranium_fit.h: narrower, moved sideways). So the
 // hair above the ears moves and narrows with the cranium and stays on its scalp: output voxel
 // centre p (posed model space) samples the input at P·F⁻¹(P⁻¹·p) (F the cranium map of `fitted`,
-// P = `pose`, the posed bust's pose), trilinearly with the 8 corner vectors sign-aligned to the
-// one of largest length (the vectors are signed growth directions), and its vector is mapped by
-// the Jacobian P·J_F·P⁻¹ and given the sampled length (which carries the occupancy).
+// P = `pose`, the posed bust's pose) under core/resample_volume.h's kSignedLength rule (the
+// vectors are signed growth directions whose length carries the occupancy): its vector is mapped
+// by the Jacobian P·J_F·P⁻¹ and keeps the sampled length.
 // Frame: model space, metres; the volume is on the voxel grid of its size (core/model_space.h).
 #pragma once
 

@@ -38,12 +38,13 @@ void CrownCoverOptions::Check() const {
 }
 
 Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
-                  CrownCoverStats* stats, const Maps* maps) {
+                  CrownCoverStats* stats, const Maps* maps, std::vector<uint8_t>* added) {
   options.Check();
   CrownCoverStats local;
   CrownCoverStats& st = stats ? *stats : local;
   st = CrownCoverStats{};
   Volume out = volume;
+  if (added) added->assign(static_cast<size_t>(volume.VoxelCount()), 0);
   if (!options.enabled) return out;
   const VoxelGrid grid(volume.depth, volume.height, volume.width);
   const double voxel = grid.step();
@@ -118,9 +119,6 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
     synth_internal::CheckFrontViewMaps(*maps, "crown cover");
     const int s = maps->width;
     const ImageCamera camera(s);
-    auto direction_at = [&](int u, int v) {
-      return Eigen::Vector2d(2.0 * maps->at(0, v, u) - 1, 2.0 * maps->at(1, v, u) - 1);
-    };
     for (size_t i = 0; i < probes.size(); ++i) {
       const ScalpPoint& r = probes[i];
       if (covered[i] || layer[i] != kNone || r.normal.z() <= options.seen_normal_z) continue;
@@ -129,19 +127,11 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
           !synth_internal::MaskAt(*maps, u, v) ||
           synth_internal::HiddenByBust(*maps, u, v, r.position.z(), kSeenDepthTolerance))
         continue;
-      Eigen::Vector2d sum = Eigen::Vector2d::Zero(), ref = Eigen::Vector2d::Zero();
-      for (int b = std::max(0, v - 2); b <= std::min(s - 1, v + 2); ++b)
-        for (int a = std::max(0, u - 2); a <= std::min(s - 1, u + 2); ++a) {
-          Eigen::Vector2d d = direction_at(a, b);
-          if (!synth_internal::MaskAt(*maps, a, b) || d.norm() < 0.5) continue;
-          d.normalize();
-          if (ref.squaredNorm() == 0) ref = d;
-          const double c = std::max(0.05f, maps->at(2, b, a));
-          sum += (d.dot(ref) < 0 ? -c : c) * d;
-        }
-      if (sum.norm() < 1e-9) continue;
-      Eigen::Vector2d d2 = sum.normalized();
-      if (direction_at(u, v).dot(d2) < 0) d2 = -d2;
+      // The 5 × 5 pixels around it, every hair pixel weighing at least 0.05.
+      Eigen::Vector2d d2;
+      if (!synth_internal::MeanMapDirection(*maps, u - 2, v - 2, u + 3, v + 3, 0, 0.05, &d2))
+        continue;
+      if (synth_internal::MapDirectionAt(*maps, u, v).dot(d2) < 0) d2 = -d2;
       const Eigen::Vector3d d3(d2.x(), d2.y(), 0);
       const Eigen::Vector3d tangent = d3 - d3.dot(r.normal) * r.normal;
       if (tangent.norm() < kMinSeenTangent) continue;  // the photo's hair runs along the normal
@@ -189,6 +179,7 @@ Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const 
       }
       v.normalize();
       for (int c = 0; c < 3; ++c) out.at(c, d, h, w) = v[c];
+      if (added) (*added)[(static_cast<size_t>(d) * volume.height + h) * volume.width + w] = 1;
       ++st.voxels_added;
     }
   }

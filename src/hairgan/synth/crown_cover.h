@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "hairgan/bust/bust.h"
 #include "hairgan/core/types.h"
@@ -76,8 +77,10 @@ struct CrownCoverStats {
 // The volume with the crown (and the hidden back, and with `maps` the scalp seen under the hair)
 // covered (steps 1–3). `volume` must be [3, D, H, W] on a voxel grid of the model box
 // (CheckOrientationVolume). `maps`: null, or X ([4, S, S]) of the photo whose posed bust is
-// `bust`. `stats` may be null.
+// `bust`. `stats` may be null. `added`, when given, is set to D·H·W flags (index (d·H + h)·W + w),
+// 1 where the layer put a vector into a voxel the volume left empty.
 Volume CoverCrown(const CrownCoverOptions& options, const Volume& volume, const Bust& bust,
-                  CrownCoverStats* stats = nullptr, const Maps* maps = nullptr);
+                  CrownCoverStats* stats = nullptr, const Maps* maps = nullptr,
+                  std::vector<uint8_t>* added = nullptr);
 
 }  // namespace hairgan

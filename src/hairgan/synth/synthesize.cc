@@ -1,10 +1,13 @@
 #include "hairgan/synth/synthesize.h"
 
 #include <cmath>
+#include <vector>
 
 #include "hairgan/core/errors.h"
+#include "hairgan/core/model_space.h"
 #include "hairgan/core/stopwatch.h"
 #include "hairgan/core/threads.h"
+#include "hairgan/synth/front_view.h"
 
 namespace hairgan {
 namespace {
@@ -17,25 +20,14 @@ void WarpFieldWithImageMap(const ImageWarpOptions& options, const Maps& maps,
   const int px_per_voxel = std::max(1, maps.width / grid.width());
   ParallelFor(0, int64_t{grid.height()} * grid.width(), [&](int64_t column) {
     const int h = int(column / grid.width()), w = int(column % grid.width());
-    // Image direction of the voxel column: confidence-weighted mean of its pixels, sign-aligned.
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero(), ref = Eigen::Vector2d::Zero();
-    double conf_sum = 0;
-    int n = 0;
-    for (int v = h * px_per_voxel; v < std::min(maps.height, (h + 1) * px_per_voxel); ++v)
-      for (int u = w * px_per_voxel; u < std::min(maps.width, (w + 1) * px_per_voxel); ++u) {
-        const double c = maps.at(2, v, u);
-        if (c < options.min_confidence) continue;
-        Eigen::Vector2d d(2.0 * maps.at(0, v, u) - 1, 2.0 * maps.at(1, v, u) - 1);
-        if (d.norm() < 0.5) continue;
-        d.normalize();
-        if (ref.squaredNorm() == 0) ref = d;
-        sum += (d.dot(ref) < 0 ? -c : c) * d;
-        conf_sum += c;
-        ++n;
-      }
-    if (n == 0 || sum.norm() < 1e-9) return;
-    const Eigen::Vector2d dir = sum.normalized();
-    const double confidence = std::min(1.0, conf_sum / n);
+    // Image direction of the voxel column: the mean of its pixels.
+    Eigen::Vector2d dir;
+    double confidence = 0;
+    if (!synth_internal::MeanMapDirection(maps, w * px_per_voxel, h * px_per_voxel,
+                                          (w + 1) * px_per_voxel, (h + 1) * px_per_voxel,
+                                          options.min_confidence, 0, &dir, &confidence))
+      return;
+    confidence = std::min(1.0, confidence);
     const double a = options.strength * confidence;
     int front = -1;
     for (int d = 0; d < grid.depth(); ++d)
@@ -57,21 +49,21 @@ void WarpFieldWithImageMap(const ImageWarpOptions& options, const Maps& maps,
   });
 }
 
-// True when the strand begins in a voxel that the crown cover added: within 2 voxels of its root
-// along its first segment, `covered` is occupied and `volume` is not.
-bool StartsInAddedLayer(const Strand& strand, const Volume& volume, const Volume& covered) {
+// True when the strand begins in the crown cover's layer: within 2 voxels of its root along its
+// first segment, a voxel the cover added (`added`, CoverCrown) and none of `volume`'s own.
+bool StartsInAddedLayer(const Strand& strand, const VoxelGrid& grid, const Volume& volume,
+                        const std::vector<uint8_t>& added) {
   if (strand.size() < 2) return false;
-  const VoxelGrid grid(volume.depth, volume.height, volume.width);
   const Eigen::Vector3d root = strand[0].cast<double>();
   const Eigen::Vector3d along = (strand[1] - strand[0]).cast<double>().normalized();
-  bool in_volume = false, in_covered = false;
+  bool in_volume = false, in_added = false;
   for (double t : {0.5, 1.0, 1.5, 2.0}) {
     int d, h, w;
     if (!grid.PointToIndex(root + t * grid.step() * along, &d, &h, &w)) continue;
     in_volume |= volume.Occupied(d, h, w);
-    in_covered |= covered.Occupied(d, h, w);
+    in_added |= added[(static_cast<size_t>(d) * grid.height() + h) * grid.width() + w] != 0;
   }
-  return in_covered && !in_volume;
+  return in_added && !in_volume;
 }
 
 }  // namespace
@@ -133,8 +125,9 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
   Stopwatch stopwatch;
   CrownCoverStats crown_stats;
   const bool front_view = maps && maps->channels >= 4;  // mask, directions and bust depth
+  std::vector<uint8_t> added;                           // the voxels the crown cover's layer filled
   const Volume covered =
-      CoverCrown(options.crown, volume, bust, &crown_stats, front_view ? maps : nullptr);
+      CoverCrown(options.crown, volume, bust, &crown_stats, front_view ? maps : nullptr, &added);
   RoughShape shape = BuildRoughShape(options.rough_shape, covered);
   const double t_shape = stopwatch.Lap();
   GrowthField field = BuildGrowthField(options.field, covered, shape);
@@ -163,9 +156,10 @@ SynthesisResult SynthesizeHair(const SynthesisOptions& options, const Volume& vo
     // The fill traces the photo's orientation where the volume's own hair leaves the mask bare;
     // the strands the crown cover's layer grew (their start in an added voxel) follow the smoothed
     // field and do not count as that cover.
+    const VoxelGrid grid(volume.depth, volume.height, volume.width);
     HairModel own;
     for (const Strand& strand : hair.strands)
-      if (!StartsInAddedLayer(strand, volume, covered)) own.strands.push_back(strand);
+      if (!StartsInAddedLayer(strand, grid, volume, added)) own.strands.push_back(strand);
     const size_t kept = own.strands.size();
     fill_stats = FillBareMask(options.fill, *maps, bust, &own);
     for (size_t i = kept; i < own.strands.size(); ++i)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "hairgan/core/errors.h"
@@ -27,6 +28,11 @@ void FillOptions::Check() const {
 }
 
 namespace {
+
+// Where the bust is not behind it, a strand may rise this far above its root (m), and
+// above the bust's outline by the hair's thickness over the top of the head (m).
+constexpr double kMaxRiseOffBust = 0.003;
+constexpr double kMaxOverOutline = 0.012;
 
 // Sets the pixels within `radius` of (u, v) (continuous pixel coordinates) in `image` (S × S).
 void Disc(std::vector<uint8_t>* image, int s, const Eigen::Vector2d& q, double radius) {
@@ -145,6 +151,16 @@ FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust&
     int u, v;
     return pixel_of(xy, &u, &v) && synth_internal::BustFrontZ(maps, u, v, z);
   };
+  // The top of the bust's outline in each pixel column (y, m; −∞ in a column without bust).
+  std::vector<double> outline_top(s, -std::numeric_limits<double>::infinity());
+  for (int u = 0; u < s; ++u)
+    for (int v = 0; v < s; ++v) {
+      double z;
+      if (synth_internal::BustFrontZ(maps, u, v, &z)) {
+        outline_top[u] = camera.PixelCenter(u, v).y();
+        break;
+      }
+    }
   // Traces from `start` along the field, first step along `first`, until `stop` says so.
   auto trace = [&](const Eigen::Vector2d& start, const Eigen::Vector2d& first, double max_len,
                    const auto& stop) {
@@ -191,6 +207,22 @@ FillStats FillBareMask(const FillOptions& options, const Maps& maps, const Bust&
       std::vector<Eigen::Vector2d> path(rootward.rbegin(), rootward.rend());
       path.push_back(seed);
       path.insert(path.end(), tipward.begin(), tipward.end());
+      // Off the bust's outline the front view gives no depth and a strand keeps the z of its last
+      // point over the bust: hanging beside the face that is a lock, but rising over the head it
+      // would stand up in that plane. So a path ends where it rises off the bust above its root
+      // and farther over the outline than the hair's thickness, and a seed there gives no strand
+      // (that hair is the volume's; the fit grows it out).
+      auto over_the_head = [&](const Eigen::Vector2d& xy) {
+        int pu, pv;
+        double z;
+        if (xy.y() <= path[0].y() + kMaxRiseOffBust || front_z(xy, &z)) return false;
+        return !pixel_of(xy, &pu, &pv) || xy.y() > outline_top[pu] + kMaxOverOutline;
+      };
+      if (over_the_head(seed)) {
+        added[i] = 1;
+        continue;
+      }
+      path.erase(std::find_if(path.begin(), path.end(), over_the_head), path.end());
       if (path.size() < 2) continue;
       // 4. Lifted onto the bust's front surface plus the layer; strands_per_seed copies side by
       // side (across the seed's direction, spread over one pixel), each a little higher.

@@ -12,7 +12,12 @@
 //      head's middle at the seed, then sign-aligned with the previous step), inside the mask:
 //      rootwards until its front point on the bust is on the scalp (Bust::OnScalp, under the
 //      volume's hair or bare), at most max_root_length; tipwards until it leaves the bare mask, at
-//      most max_length. A streamline that finds no root is dropped.
+//      most max_length. A streamline that finds no root is dropped. Where the bust is not behind
+//      it, a strand keeps the depth of its last point over the bust (a lock hanging beside the
+//      face), so a path ends where it rises off the bust more than 3 mm above its root and more
+//      than 12 mm (the hair over the top of the head) over the top of the bust's outline in its
+//      pixel column, and a seed there is dropped: traced on, such hair would stand up over the
+//      head in one plane (ab.jpg of the development set: a comb of strands 2–5 cm high).
 //   4. strands_per_seed strands side by side across one pixel: root on the scalp at the bust's
 //      front surface, then the streamline lifted to (1 + copy / (2·strands_per_seed))·layer (copy
 //      0, 1, …) in front of the bust's front surface (blended in over the first `layer_ramp` of arc

@@ -6,6 +6,7 @@
 
 #include "hairgan/core/errors.h"
 #include "hairgan/core/model_space.h"
+#include "hairgan/synth/front_view.h"
 #include "hairgan/synth/synth_test_util.h"
 
 namespace hairgan {
@@ -88,6 +89,61 @@ TEST(FillBareMask, ACoveredMaskGetsNoStrands) {
   const FillStats stats = FillBareMask(FillOptions{}, MaskMaps(mask, depth, kSize), bust, &hair);
   EXPECT_EQ(stats.strands_added, 0);
   EXPECT_EQ(hair.strands.size(), grown);
+}
+
+// Hair the photo shows above the head's outline, running across and a little up away from the
+// middle (a side sweep over the top): traced from there, a strand would root on the top of the
+// head and then rise in the plane of that root (to 57 mm over the outline before the fill ended
+// such paths). Now no point stands more than 20 mm over the bust's outline: the 12 mm of hair
+// over the top that the fill allows, its layer (≤ 6 mm) and a pixel.
+TEST(FillBareMask, StrandsDoNotRiseOverTheHeadsOutline) {
+  const Bust bust = Bust::Procedural();
+  const std::vector<float> depth = BustDepthMap(bust, kSize);
+  const ImageCamera camera(kSize);
+  // The top of the bust's outline in each pixel column.
+  std::vector<double> outline_top(kSize, -1e9);
+  for (int v = 0; v < kSize; ++v)
+    for (int u = 0; u < kSize; ++u)
+      if (depth[static_cast<size_t>(v) * kSize + u] > 0)
+        outline_top[u] = std::max(outline_top[u], camera.PixelCenter(u, v).y());
+  const double top = outline_top[kSize / 2];
+  Maps maps(4, kSize, kSize);
+  int64_t band = 0, above = 0;
+  for (int v = 0; v < kSize; ++v)
+    for (int u = 0; u < kSize; ++u) {
+      const Eigen::Vector2d p = camera.PixelCenter(u, v);
+      const size_t i = static_cast<size_t>(v) * kSize + u;
+      maps.at(3, v, u) = depth[i];
+      if (std::abs(p.x()) > 0.07 || p.y() < top - 0.02 || p.y() > top + 0.025) continue;
+      // Across, rising 0.3 per unit away from x = 0.
+      const Eigen::Vector2d d = Eigen::Vector2d(p.x() > 0 ? 1 : -1, 0.3).normalized();
+      maps.at(0, v, u) = static_cast<float>(0.5 * (d.x() + 1));
+      maps.at(1, v, u) = static_cast<float>(0.5 * (d.y() + 1));
+      maps.at(2, v, u) = 1;
+      ++band;
+      above += depth[i] == 0;
+    }
+  ASSERT_GT(above, 400);  // the band reaches well above the outline
+  HairModel hair;
+  const FillStats stats = FillBareMask(FillOptions{}, maps, bust, &hair);
+  int64_t standing = 0;
+  double highest = -1;
+  for (const Strand& s : hair.strands)
+    for (const Eigen::Vector3f& p : s) {
+      int u, v;
+      synth_internal::PixelOf(camera, kSize, p.cast<double>(), &u, &v);
+      ASSERT_TRUE(u >= 0 && u < kSize && outline_top[u] > -1e8);
+      const double over = p.y() - outline_top[u];
+      highest = std::max(highest, over);
+      standing += over > 0.020;
+    }
+  std::printf(
+      "over the head: %lld band px (%lld off the bust), %lld strands, %lld points more "
+      "than 20 mm over the outline (the highest %.1f mm)\n",
+      (long long)band, (long long)above, (long long)stats.strands_added, (long long)standing,
+      1000 * highest);
+  EXPECT_GT(stats.strands_added, 20);  // the band over the head is filled
+  EXPECT_EQ(standing, 0);
 }
 
 TEST(FillBareMask, RejectsBadOptionsAndMaps) {

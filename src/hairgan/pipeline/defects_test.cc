@@ -35,7 +35,7 @@ ReconstructionMetrics MeasureAstronaut(bool crown_cover, double emergence_degree
 TEST(Defects, ExamplePhotoHasNoBaldCrownAndFewStandingStrands) {
   SetThreadCount(0);
   const ReconstructionMetrics m = MeasureAstronaut(true, GrowthOptions{}.root_emergence_degrees);
-  // Measured at 512 px: front 136 px (the parting line), back 10 px; 19 of 9,658 strands (0.2 %).
+  // Measured at 512 px: front 114 px (the parting line), back 12 px; 9 of 9,406 strands (0.1 %).
   EXPECT_LE(m.scalp_holes_back.largest, 40);
   EXPECT_LE(m.scalp_holes_front.largest, 200);
   EXPECT_LT(m.standing.standing, m.standing.upper_head_strands * 3 / 100);
@@ -45,8 +45,9 @@ TEST(Defects, ExamplePhotoHasNoBaldCrownAndFewStandingStrands) {
 TEST(Defects, ExamplePhotoHairStaysInsideTheMaskAndFillsIt) {
   // The front view against the mask used: the fit and fill (synth/fit_to_mask.h, fill_mask.h)
   // take the hair out to the mask and over the bare forehead it shows, the trim (trim_to_mask.h)
-  // keeps it off what the photo shows as face or background. Measured: precision 0.983, recall
-  // 0.936 (without the fill 0.981 / 0.771: the volume holds no fringe).
+  // keeps it off what the photo shows as face or background. Measured: precision 0.984, recall
+  // 0.944 (the fill is what covers her fringe: on the generator before the one shipped, 0.981 /
+  // 0.771 without it against 0.983 / 0.936 with it, docs/synth.md).
   SetThreadCount(0);
   ReconstructOptions options;
   const Reconstruction r = Reconstruct(options, kAstronaut, Bust::Procedural());
@@ -60,8 +61,8 @@ TEST(Defects, ExamplePhotoHairStaysInsideTheMaskAndFillsIt) {
 TEST(Defects, ShortHairSeenFromTheFrontHasABack) {
   // 227943776_1.jpg (tests/data/hair_masks): short hair swept back. The shipped model's volume
   // covers the top and front only; the back cover (synth/crown_cover.h) gives the back of the head,
-  // which the photo does not show, hair. Measured: 1,432 hidden probes covered (top cover 0.86);
-  // 3,557 of 16,630 strands root at the back below the crown (without the back cover 0 of 9,840).
+  // which the photo does not show, hair. Measured: 1,555 hidden probes covered (top cover 0.85);
+  // 3,951 of 19,427 strands root at the back below the crown (without the back cover 0 of 11,456).
   const std::string photo = "/usr/share/doc/opencv-doc/opencv4/html/227943776_1.jpg";
   ASSERT_TRUE(std::filesystem::exists(photo)) << photo << " missing: bash scripts/setup.sh";
   SetThreadCount(0);

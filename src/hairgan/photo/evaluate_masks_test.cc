@@ -201,7 +201,7 @@ TEST_F(EvaluateMasksDir, ErrorsNameTheFolderOrFile) {
 TEST(DevelopmentSet, MaskWithinBands) {
   // Lower bound on the IoU per photo.
   const std::map<std::string, double> bands = {
-      {"astronaut", 0.92},   {"grace_hopper", 0.17}, {"face_swapped", 0.80}, {"227943776_1", 0.81},
+      {"astronaut", 0.92},   {"grace_hopper", 0.20}, {"face_swapped", 0.80}, {"227943776_1", 0.81},
       {"230501201_1", 0.87}, {"ab", 0.75},           {"ab-1", 0.67},         {"facereg", 0.35},
   };
   EvaluateMasksOptions options;

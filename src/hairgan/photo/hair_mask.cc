@@ -519,7 +519,14 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
     const double delta = (top_model.mean - side_model.mean).norm();
     if (top_model.count > min_count && side_model.count > min_count &&
         delta > options.headwear_delta_e) {
-      cv::Mat cap = (hair | crown) & (height > h_brow);
+      // The cap's lower edge is the top of the bare forehead on the centre line: the hair beside
+      // the face below it (grey locks at the temples, often of the cap band's colour) is not cap.
+      double forehead_top = h_brow;
+      for (int v = 0; v < w; ++v)
+        for (int u = 0; u < w; ++u)
+          if (face_skin.at<uint8_t>(v, u) && off_centre.at<double>(v, u) < 0.15 * face_width_m)
+            forehead_top = std::max(forehead_top, height.at<double>(v, u));
+      cv::Mat cap = (hair | crown) & (height > forehead_top);
       if (!crown_colours.empty())
         for (int v = 0; v < w; ++v)
           for (int u = 0; u < w; ++u)

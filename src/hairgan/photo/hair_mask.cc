@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -42,6 +43,7 @@ struct ColourModel {
     const Eigen::Vector3d d = Eigen::Vector3d(c[0], c[1], c[2]) - mean;
     return d.dot(inverse * d);
   }
+  double Distance(const cv::Vec3f& c) const { return std::sqrt(Distance2(c)); }  // Mahalanobis
 };
 
 // Fits the model to the samples, after dropping the farthest quarter from the per-channel median
@@ -301,6 +303,310 @@ int ContinueHairOutsidePhoto(const HairMaskOptions& options,
   return added;
 }
 
+// The work image (w × w, at most work_size) and the face's geometry that the stages of
+// PersonHairMask read: heights and offsets across the face are metres of the options' face
+// (FaceScale), "up" is perpendicular to the eye line.
+struct MaskFrame {
+  int w = 0;
+  double mpp = 0;                // metres per work pixel
+  cv::Mat small_rgb, bgr8, lab;  // the aligned photo: RGB float, BGR bytes, L*a*b* float
+  cv::Mat in_person;             // matte ≥ person_threshold
+  cv::Mat small_cover;           // inside the photo
+  std::vector<Vector2d> l;       // the landmarks in work pixels
+  Vector2d eye_mid, up;
+  double h_brow = 0, h_chin = 0, h_top = 0, crown_h = 0;  // heights over the eye line (m)
+  double face_width_m = 0, jaw_half = 0;
+  cv::Mat face_outline, face;  // the hull of jaw and brows; shrunk
+  cv::Mat height, off_centre;  // per pixel: height (m), distance from the face's centre line (m)
+
+  double Px(double metres) const { return metres / mpp; }
+  std::vector<cv::Vec3f> SamplesOf(const cv::Mat& where) const {
+    std::vector<cv::Vec3f> out;
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u)
+        if (where.at<uint8_t>(v, u) && small_cover.at<uint8_t>(v, u))
+          out.push_back(lab.at<cv::Vec3f>(v, u));
+    return out;
+  }
+};
+
+MaskFrame MakeMaskFrame(const HairMaskOptions& options, const Image& aligned,
+                        const std::vector<Vector2d>& aligned_landmarks,
+                        const std::vector<uint8_t>& coverage, const std::vector<float>& person) {
+  const int s = aligned.width;
+  MaskFrame f;
+  f.w = std::min(options.work_size, s);
+  const int w = f.w;
+  const double k = static_cast<double>(w) / s;
+  f.mpp = ModelBox::Size().x() / w / FaceScale(options, aligned_landmarks, s);
+  cv::Mat rgb(s, s, CV_32FC3, const_cast<float*>(aligned.pixels.data()));
+  cv::resize(rgb, f.small_rgb, cv::Size(w, w), 0, 0, cv::INTER_AREA);
+  f.small_rgb.convertTo(f.bgr8, CV_8UC3, 255.0);
+  cv::cvtColor(f.bgr8, f.bgr8, cv::COLOR_RGB2BGR);
+  cv::cvtColor(f.small_rgb, f.lab, cv::COLOR_RGB2Lab);
+  cv::Mat person_full(s, s, CV_32F, const_cast<float*>(person.data())), matte;
+  cv::resize(person_full, matte, cv::Size(w, w), 0, 0, cv::INTER_AREA);
+  f.in_person = matte >= options.person_threshold;
+  f.small_cover =
+      coverage.empty() ? cv::Mat(w, w, CV_8U, cv::Scalar(255)) : ShrinkBinary(coverage, s, w);
+
+  f.l.resize(aligned_landmarks.size());
+  for (size_t i = 0; i < f.l.size(); ++i) f.l[i] = aligned_landmarks[i] * k;
+  const std::vector<Vector2d>& l = f.l;
+  const auto [eye_a, eye_b] = EyeCentres(l);
+  f.eye_mid = 0.5 * (eye_a + eye_b);
+  const Vector2d across = (eye_b - eye_a).normalized();
+  f.up = Vector2d(across.y(), -across.x());
+  if (f.up.y() > 0) f.up = -f.up;
+  auto height_m = [&](const Vector2d& p) { return (p - f.eye_mid).dot(f.up) * f.mpp; };
+  f.h_brow = -1e9;
+  for (int i = landmarks68::kBrowBegin; i < landmarks68::kBrowEnd; ++i)
+    f.h_brow = std::max(f.h_brow, height_m(l[i]));
+  f.h_chin = height_m(l[8]);
+  const Vector2d face_centre = 0.5 * (l[0] + l[16]);
+  auto across_m = [&](const Vector2d& p) { return (p - face_centre).dot(across) * f.mpp; };
+  f.face_width_m = (l[16] - l[0]).norm() * f.mpp;
+  f.jaw_half = 0.5 * f.face_width_m;
+
+  // The face: hull of the jaw and the brows (moved brow_drop towards the eyes), shrunk.
+  std::vector<Vector2d> face_points(l.begin(), l.begin() + 17);
+  for (int i = landmarks68::kBrowBegin; i < landmarks68::kBrowEnd; ++i)
+    face_points.push_back(l[i] - options.brow_drop * (l[i] - f.eye_mid).dot(f.up) * f.up);
+  f.face_outline = FilledHull(face_points, w);
+  cv::erode(f.face_outline, f.face, Disk(options.face_shrink * f.face_width_m / f.mpp));
+
+  f.height = cv::Mat(w, w, CV_64F);
+  cv::Mat across_map(w, w, CV_64F);
+  f.h_top = f.h_brow;
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u) {
+      const Vector2d p(u + 0.5, v + 0.5);
+      f.height.at<double>(v, u) = height_m(p);
+      across_map.at<double>(v, u) = across_m(p);
+      if (f.in_person.at<uint8_t>(v, u) && std::abs(across_m(p)) < 0.5 * f.face_width_m)
+        f.h_top = std::max(f.h_top, height_m(p));
+    }
+  f.crown_h = f.h_brow + options.crown_fraction * (f.h_top - f.h_brow);
+  f.off_centre = cv::abs(across_map);
+  return f;
+}
+
+// The skin's colour: the cheeks under the eyes and the nose, and the forehead strip above the
+// inner brows too when its mean colour is near the cheeks' (not under a fringe): then it joins
+// the model, whose lightness range widens to the forehead's (often lighter, shinier).
+ColourModel FitSkin(const HairMaskOptions& options, const MaskFrame& f) {
+  const std::vector<Vector2d>& l = f.l;
+  const cv::Mat skin_area = FilledHull({l[1], l[3], l[48], l[31], l[40], l[41]}, f.w) |
+                            FilledHull({l[15], l[13], l[54], l[35], l[47], l[46]}, f.w) |
+                            FilledHull({l[28], l[31], l[33], l[35]}, f.w);
+  std::vector<cv::Vec3f> skin_samples = f.SamplesOf(skin_area);
+  ColourModel skin = FitColour(skin_samples, options.colour_variance_floor);
+  const Vector2d lift = f.up * f.Px(options.forehead_strip_m);
+  cv::Mat strip = FilledHull({l[19], l[24], l[24] + lift, l[19] + lift}, f.w);
+  strip &= ~f.face_outline;
+  const std::vector<cv::Vec3f> forehead = f.SamplesOf(strip);
+  const ColourModel forehead_model = FitColour(forehead, options.colour_variance_floor);
+  if (skin.count > 0 && forehead_model.count > 0 &&
+      (forehead_model.mean - skin.mean).norm() < options.forehead_delta_e) {
+    skin_samples.insert(skin_samples.end(), forehead.begin(), forehead.end());
+    skin = FitColour(skin_samples, options.colour_variance_floor);
+  }
+  return skin;
+}
+
+// Where hair may be: the person inside the photo, within reach of the head (the posed bust's
+// silhouette above the chin; 1.5 × the reach below it).
+cv::Mat HairReach(const HairMaskOptions& options, const MaskFrame& f,
+                  const std::vector<float>& bust_depth) {
+  const int w = f.w;
+  const int s = static_cast<int>(std::lround(std::sqrt(static_cast<double>(bust_depth.size()))));
+  std::vector<uint8_t> sil_full(bust_depth.size());
+  for (size_t i = 0; i < sil_full.size(); ++i) sil_full[i] = bust_depth[i] > 0;
+  cv::Mat head = ShrinkBinary(sil_full, s, w);
+  head.setTo(0, f.height <= f.h_chin);
+  cv::Mat head_distance;
+  cv::distanceTransform(255 - head, head_distance, cv::DIST_L2, 5);
+  cv::Mat inside = cv::Mat::zeros(w, w, CV_8U);
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u) {
+      const double reach = head_distance.at<float>(v, u) * f.mpp;
+      if (f.in_person.at<uint8_t>(v, u) && f.small_cover.at<uint8_t>(v, u) &&
+          reach <= options.max_hair_reach_m * (f.height.at<double>(v, u) > f.h_chin ? 1.0 : 1.5))
+        inside.at<uint8_t>(v, u) = 255;
+    }
+  return inside;
+}
+
+// The first cut's GrabCut labels (cv::GC_*; the header comment's seeds), the crown not yet set.
+cv::Mat GrabCutLabels(const HairMaskOptions& options, const MaskFrame& f, const cv::Mat& inside,
+                      const cv::Mat& skin_like, const cv::Mat& face_skin,
+                      const ColourClusters& crown_colours, const ColourModel& skin) {
+  const double long_hair_h = f.h_chin - options.long_hair_below_chin * f.face_width_m;
+  cv::Mat labels(f.w, f.w, CV_8U, cv::Scalar(cv::GC_BGD));
+  for (int v = 0; v < f.w; ++v)
+    for (int u = 0; u < f.w; ++u) {
+      if (!inside.at<uint8_t>(v, u)) continue;
+      const double h = f.height.at<double>(v, u), a = f.off_centre.at<double>(v, u);
+      uint8_t& label = labels.at<uint8_t>(v, u);
+      const bool beside_neck = h > long_hair_h && a > options.long_hair_across * f.face_width_m;
+      label = h > f.h_chin || beside_neck ? cv::GC_PR_FGD : cv::GC_PR_BGD;
+      if (skin_like.at<uint8_t>(v, u)) label = cv::GC_PR_BGD;
+      // Nearer the skin's colour than the crown's: probably not hair (a receding forehead
+      // lighter or redder than the cheeks, which the skin model alone does not call skin).
+      if (label == cv::GC_PR_FGD && !crown_colours.empty() && skin.count > 0) {
+        const cv::Vec3f c = f.lab.at<cv::Vec3f>(v, u);
+        if (skin.Distance(c) < crown_colours.Distance(c)) label = cv::GC_PR_BGD;
+      }
+      const bool neck = h < f.h_chin && a < options.neck_fraction * f.jaw_half;
+      if (neck || f.face.at<uint8_t>(v, u) || face_skin.at<uint8_t>(v, u)) label = cv::GC_BGD;
+    }
+  return labels;
+}
+
+// GrabCut inside the person: outside it the image is one flat colour (no hair, skin or cloth has
+// it), so the background model learns the face, skin and clothes, and dark hair is not lost to a
+// dark background. Then the Gabor cue (texture_seed: its reference), the components touching the
+// definite hair, small holes.
+cv::Mat CutHair(const HairMaskOptions& options, const MaskFrame& f, const cv::Mat& seed_labels,
+                const cv::Mat& texture_seed, const cv::Mat& face_skin) {
+  cv::Mat inside_only = f.bgr8.clone();
+  inside_only.setTo(cv::Scalar(255, 0, 255), ~f.in_person);
+  cv::Mat result = seed_labels.clone(), bgd_model, fgd_model;
+  cv::grabCut(inside_only, result, cv::Rect(), bgd_model, fgd_model, options.grabcut_iterations,
+              cv::GC_INIT_WITH_MASK);
+  cv::Mat hair = ((result == cv::GC_FGD) | (result == cv::GC_PR_FGD)) & f.in_person &
+                 (seed_labels != cv::GC_BGD);
+  hair.setTo(0, f.face | face_skin);
+  if (options.texture_ratio > 0 && cv::countNonZero(texture_seed) > 0)
+    DropUntexturedNearFace(options, f.small_rgb, texture_seed, f.face, f.height, f.crown_h, f.mpp,
+                           &hair);
+  KeepSeededComponentsAndFillHoles(seed_labels == cv::GC_FGD, options.max_hole_fraction, &hair);
+  hair.setTo(0, f.face | ~f.in_person);
+  return hair;
+}
+
+// Headwear: the hair found above the crown level far in colour from the hair beside the face (a
+// cap's crown against its band, or a hat against the hair under it). Then the cap — that hair
+// above the top of the bare forehead of the crown's colours — is left out, and the hair is sought
+// beside the face: the pixels next to its outline, from the chin to lock_above_brows over the
+// brows, that are neither of the cap's colours nor skin-coloured (lock_skin_distance) become the
+// definite hair of a second cut, which replaces `hair` and `labels`.
+void LeaveOutHeadwear(const HairMaskOptions& options, const MaskFrame& f, const cv::Mat& inside,
+                      const cv::Mat& crown, const cv::Mat& face_skin,
+                      const ColourClusters& crown_colours, const ColourModel& skin,
+                      const std::function<void(const std::string&)>& warn, cv::Mat* labels,
+                      cv::Mat* hair) {
+  const int w = f.w;
+  std::vector<cv::Vec3f> top, sides;
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u) {
+      if (!hair->at<uint8_t>(v, u)) continue;
+      const double h = f.height.at<double>(v, u);
+      if (h > f.crown_h) top.push_back(f.lab.at<cv::Vec3f>(v, u));
+      if (h < f.h_brow && h > 0.5 * f.h_chin &&
+          f.off_centre.at<double>(v, u) > 0.4 * f.face_width_m)
+        sides.push_back(f.lab.at<cv::Vec3f>(v, u));
+    }
+  const ColourModel top_model = FitColour(top, 1.0), side_model = FitColour(sides, 1.0);
+  const int min_count = static_cast<int>(std::lround(f.Px(0.01) * f.Px(0.01)));
+  const double delta = (top_model.mean - side_model.mean).norm();
+  if (top_model.count <= min_count || side_model.count <= min_count ||
+      delta <= options.headwear_delta_e)
+    return;
+  // The cap's lower edge is the top of the bare forehead on the centre line: the hair beside the
+  // face below it (grey locks at the temples, often of the cap band's colour) is not cap.
+  double forehead_top = f.h_brow;
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u)
+      if (face_skin.at<uint8_t>(v, u) && f.off_centre.at<double>(v, u) < 0.15 * f.face_width_m)
+        forehead_top = std::max(forehead_top, f.height.at<double>(v, u));
+  cv::Mat cap = (*hair | crown) & (f.height > forehead_top);
+  if (!crown_colours.empty())
+    for (int v = 0; v < w; ++v)
+      for (int u = 0; u < w; ++u)
+        if (cap.at<uint8_t>(v, u) &&
+            crown_colours.Distance(f.lab.at<cv::Vec3f>(v, u)) > options.cap_distance)
+          cap.at<uint8_t>(v, u) = 0;
+  cv::morphologyEx(cap, cap, cv::MORPH_CLOSE, Disk(2));
+  cv::dilate(cap, cap, Disk(1));
+  const ColourClusters cap_colours = ColourClusters::Fit(f.SamplesOf(cap), 5, 4.0);
+  cv::Mat near;
+  cv::dilate(f.face_outline, near, Disk(options.lock_band * f.face_width_m / f.mpp));
+  const cv::Mat band = near & ~f.face_outline & inside & ~cap &
+                       (f.height < f.h_brow + options.lock_above_brows * f.face_width_m) &
+                       (f.height > f.h_chin) &
+                       (f.off_centre > options.lock_across * f.face_width_m);
+  cv::Mat locks = cv::Mat::zeros(w, w, CV_8U);
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u) {
+      const cv::Vec3f c = f.lab.at<cv::Vec3f>(v, u);
+      if (band.at<uint8_t>(v, u) && cap_colours.Distance(c) > options.cap_distance &&
+          skin.Distance(c) > options.lock_skin_distance)
+        locks.at<uint8_t>(v, u) = 255;
+    }
+  char text[260];
+  std::snprintf(text, sizeof text,
+                "headwear suspected: the top of the head (L*a*b* %.0f %.0f %.0f) differs from "
+                "the hair beside the face (%.0f %.0f %.0f) by ΔE %.0f; %s: check mask.png or "
+                "give --mask",
+                top_model.mean[0], top_model.mean[1], top_model.mean[2], side_model.mean[0],
+                side_model.mean[1], side_model.mean[2], delta,
+                cv::countNonZero(locks) > 0
+                    ? "it is left out and the hair sought beside the face"
+                    : "no hair found beside the face, so it is taken as hair");
+  warn(text);
+  if (cv::countNonZero(locks) == 0) return;
+  labels->setTo(cv::GC_PR_FGD, *labels == cv::GC_FGD);
+  labels->setTo(cv::GC_BGD, cap);
+  labels->setTo(cv::GC_FGD, locks);
+  *hair = CutHair(options, f, *labels, cv::Mat::zeros(w, w, CV_8U), face_skin);
+}
+
+// Hair below the chin (long hair beside the neck) must continue the hair above it: when its mean
+// colour is farther than long_hair_delta_e from that of the hair above the chin, it is clothes
+// grown from a seed beside the jaw (a dark uniform under short hair), and is dropped.
+void DropClothesBelowChin(const HairMaskOptions& options, const MaskFrame& f, cv::Mat* hair) {
+  const cv::Mat below = *hair & (f.height <= f.h_chin);
+  const cv::Mat above = *hair & (f.height > f.h_chin);
+  if (cv::countNonZero(below) == 0 || cv::countNonZero(above) == 0) return;
+  const cv::Scalar lo = cv::mean(f.lab, below), hi = cv::mean(f.lab, above);
+  const double delta =
+      std::sqrt((lo[0] - hi[0]) * (lo[0] - hi[0]) + (lo[1] - hi[1]) * (lo[1] - hi[1]) +
+                (lo[2] - hi[2]) * (lo[2] - hi[2]));
+  if (delta > options.long_hair_delta_e) hair->setTo(0, below);
+}
+
+// The doubts: warns when the hair is far from the face's usual share; returns the count of hair
+// pixels at the edge of the photo or the image when more than border_warning_fraction · w (else
+// 0; its warning waits for ContinueHairOutsidePhoto).
+int HairAtEdgeAndShareWarning(const HairMaskOptions& options, const MaskFrame& f,
+                              const cv::Mat& hair,
+                              const std::function<void(const std::string&)>& warn) {
+  const int w = f.w;
+  int edge = 0;
+  for (int v = 0; v < w; ++v)
+    for (int u = 0; u < w; ++u) {
+      if (!hair.at<uint8_t>(v, u)) continue;
+      const bool at_edge = u == 0 || v == 0 || u == w - 1 || v == w - 1 ||
+                           !f.small_cover.at<uint8_t>(std::max(v - 1, 0), u) ||
+                           !f.small_cover.at<uint8_t>(std::min(v + 1, w - 1), u) ||
+                           !f.small_cover.at<uint8_t>(v, std::max(u - 1, 0)) ||
+                           !f.small_cover.at<uint8_t>(v, std::min(u + 1, w - 1));
+      edge += at_edge;
+    }
+  const double fraction =
+      cv::countNonZero(hair) / std::max(1.0, 1.0 * cv::countNonZero(f.face_outline));
+  if (fraction < options.min_hair_to_face || fraction > options.max_hair_to_face) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the hair mask is %.2f times the face's area, outside the usual %.2f .. %.2f: "
+                  "check mask.png",
+                  fraction, options.min_hair_to_face, options.max_hair_to_face);
+    warn(text);
+  }
+  return edge > options.border_warning_fraction * w ? edge : 0;
+}
+
 // The hair mask bounded by the person matte (the header comment's method).
 std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image& aligned,
                                     const std::vector<Vector2d>& aligned_landmarks,
@@ -311,305 +617,57 @@ std::vector<uint8_t> PersonHairMask(const HairMaskOptions& options, const Image&
   const int s = aligned.width;
   const size_t n = static_cast<size_t>(s) * s;
   CheckArgument(person.size() == n, "EstimateHairMask: the person matte must be S × S");
-  const int w = std::min(options.work_size, s);
-  const double k = static_cast<double>(w) / s;
-  // Metres of the options' face per work pixel (FaceScale).
-  const double mpp = ModelBox::Size().x() / w / FaceScale(options, aligned_landmarks, s);
-  auto px = [&](double metres) { return metres / mpp; };
-  auto warn = [&](const std::string& text) {
+  const std::function<void(const std::string&)> warn = [&](const std::string& text) {
     if (warnings) warnings->push_back(text);
   };
+  const MaskFrame f = MakeMaskFrame(options, aligned, aligned_landmarks, coverage, person);
+  const int w = f.w;
 
-  cv::Mat rgb(s, s, CV_32FC3, const_cast<float*>(aligned.pixels.data()));
-  cv::Mat small_rgb, bgr8, lab;
-  cv::resize(rgb, small_rgb, cv::Size(w, w), 0, 0, cv::INTER_AREA);
-  small_rgb.convertTo(bgr8, CV_8UC3, 255.0);
-  cv::cvtColor(bgr8, bgr8, cv::COLOR_RGB2BGR);
-  cv::cvtColor(small_rgb, lab, cv::COLOR_RGB2Lab);
-  cv::Mat person_full(s, s, CV_32F, const_cast<float*>(person.data())), matte;
-  cv::resize(person_full, matte, cv::Size(w, w), 0, 0, cv::INTER_AREA);
-  const cv::Mat in_person = matte >= options.person_threshold;
-  const cv::Mat small_cover =
-      coverage.empty() ? cv::Mat(w, w, CV_8U, cv::Scalar(255)) : ShrinkBinary(coverage, s, w);
-  auto samples_of = [&](const cv::Mat& where) {
-    std::vector<cv::Vec3f> out;
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u)
-        if (where.at<uint8_t>(v, u) && small_cover.at<uint8_t>(v, u))
-          out.push_back(lab.at<cv::Vec3f>(v, u));
-    return out;
-  };
-
-  // Landmarks, eye line, "up", heights and offsets across the face (metres).
-  std::vector<Vector2d> l(aligned_landmarks.size());
-  for (size_t i = 0; i < l.size(); ++i) l[i] = aligned_landmarks[i] * k;
-  const auto [eye_a, eye_b] = EyeCentres(l);
-  const Vector2d eye_mid = 0.5 * (eye_a + eye_b);
-  const Vector2d across = (eye_b - eye_a).normalized();
-  Vector2d up(across.y(), -across.x());
-  if (up.y() > 0) up = -up;
-  auto height_m = [&](const Vector2d& p) { return (p - eye_mid).dot(up) * mpp; };
-  double h_brow = -1e9;
-  for (int i = landmarks68::kBrowBegin; i < landmarks68::kBrowEnd; ++i)
-    h_brow = std::max(h_brow, height_m(l[i]));
-  const double h_chin = height_m(l[8]);
-  const Vector2d face_centre = 0.5 * (l[0] + l[16]);
-  auto across_m = [&](const Vector2d& p) { return (p - face_centre).dot(across) * mpp; };
-  const double face_width_m = (l[16] - l[0]).norm() * mpp;
-  const double jaw_half = 0.5 * face_width_m;
-
-  // The face: hull of the jaw and the brows (moved brow_drop towards the eyes), shrunk.
-  std::vector<Vector2d> face_points(l.begin(), l.begin() + 17);
-  for (int i = landmarks68::kBrowBegin; i < landmarks68::kBrowEnd; ++i)
-    face_points.push_back(l[i] - options.brow_drop * (l[i] - eye_mid).dot(up) * up);
-  const cv::Mat face_outline = FilledHull(face_points, w);
-  cv::Mat face;
-  cv::erode(face_outline, face, Disk(options.face_shrink * face_width_m / mpp));
-
-  cv::Mat height(w, w, CV_64F), across_map(w, w, CV_64F);
-  double h_top = h_brow;
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u) {
-      const Vector2d p(u + 0.5, v + 0.5);
-      height.at<double>(v, u) = height_m(p);
-      across_map.at<double>(v, u) = across_m(p);
-      if (in_person.at<uint8_t>(v, u) && std::abs(across_m(p)) < 0.5 * face_width_m)
-        h_top = std::max(h_top, height_m(p));
-    }
-  const double crown_h = h_brow + options.crown_fraction * (h_top - h_brow);
-  const cv::Mat off_centre = cv::abs(across_map);  // metres from the face's centre line
-
-  // Skin colour: the cheeks under the eyes and the nose.
-  const cv::Mat skin_area = FilledHull({l[1], l[3], l[48], l[31], l[40], l[41]}, w) |
-                            FilledHull({l[15], l[13], l[54], l[35], l[47], l[46]}, w) |
-                            FilledHull({l[28], l[31], l[33], l[35]}, w);
-  std::vector<cv::Vec3f> skin_samples = samples_of(skin_area);
-  ColourModel skin = FitColour(skin_samples, options.colour_variance_floor);
-  // The forehead strip above the inner brows is skin too when its mean colour is near the
-  // cheeks' (not under a fringe): then it joins the model, whose lightness range widens to the
-  // forehead's (often lighter, shinier).
-  {
-    const Vector2d lift = up * px(options.forehead_strip_m);
-    cv::Mat strip = FilledHull({l[19], l[24], l[24] + lift, l[19] + lift}, w);
-    strip &= ~face_outline;
-    const std::vector<cv::Vec3f> forehead = samples_of(strip);
-    const ColourModel forehead_model = FitColour(forehead, options.colour_variance_floor);
-    if (skin.count > 0 && forehead_model.count > 0 &&
-        (forehead_model.mean - skin.mean).norm() < options.forehead_delta_e) {
-      skin_samples.insert(skin_samples.end(), forehead.begin(), forehead.end());
-      skin = FitColour(skin_samples, options.colour_variance_floor);
-    }
-  }
-  auto skin_distance = [&](const cv::Vec3f& c) { return std::sqrt(skin.Distance2(c)); };
+  const ColourModel skin = FitSkin(options, f);
   cv::Mat skin_like = cv::Mat::zeros(w, w, CV_8U);
   if (skin.count > 0)
     for (int v = 0; v < w; ++v)
       for (int u = 0; u < w; ++u)
-        if (skin_distance(lab.at<cv::Vec3f>(v, u)) < options.skin_distance)
+        if (skin.Distance(f.lab.at<cv::Vec3f>(v, u)) < options.skin_distance)
           skin_like.at<uint8_t>(v, u) = 255;
-
-  // Where hair may be: the person inside the photo, within reach of the head (the posed bust's
-  // silhouette above the chin).
-  std::vector<uint8_t> sil_full(n);
-  for (size_t i = 0; i < n; ++i) sil_full[i] = bust_depth[i] > 0;
-  cv::Mat head = ShrinkBinary(sil_full, s, w);
-  head.setTo(0, height <= h_chin);
-  cv::Mat head_distance;
-  cv::distanceTransform(255 - head, head_distance, cv::DIST_L2, 5);
-  cv::Mat inside = cv::Mat::zeros(w, w, CV_8U);
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u) {
-      const double reach = head_distance.at<float>(v, u) * mpp;
-      if (in_person.at<uint8_t>(v, u) && small_cover.at<uint8_t>(v, u) &&
-          reach <= options.max_hair_reach_m * (height.at<double>(v, u) > h_chin ? 1.0 : 1.5))
-        inside.at<uint8_t>(v, u) = 255;
-    }
+  const cv::Mat inside = HairReach(options, f, bust_depth);
 
   // The crown: non-skin pixels of the person above crown_h, over the head, eroded.
-  cv::Mat crown = inside & ~skin_like & (height > crown_h) &
-                  (off_centre < options.crown_half_width * face_width_m);
-  cv::erode(crown, crown, Disk(px(options.crown_erode_m)));
-  const ColourClusters crown_colours = ColourClusters::Fit(samples_of(crown), 3, 4.0);
+  cv::Mat crown = inside & ~skin_like & (f.height > f.crown_h) &
+                  (f.off_centre < options.crown_half_width * f.face_width_m);
+  cv::erode(crown, crown, Disk(f.Px(options.crown_erode_m)));
+  const ColourClusters crown_colours = ColourClusters::Fit(f.SamplesOf(crown), 3, 4.0);
   // Skin connected to the face within skin_reach_m (forehead, temples, ears, neck) is not hair,
   // unless the crown's colours explain it better than the skin's (a fringe of hair of the skin's
   // colour).
   cv::Mat face_skin;
-  cv::dilate(face, face_skin, Disk(px(options.skin_reach_m)));
+  cv::dilate(f.face, face_skin, Disk(f.Px(options.skin_reach_m)));
   face_skin &= skin_like;
   if (!crown_colours.empty())
     for (int v = 0; v < w; ++v)
       for (int u = 0; u < w; ++u)
         if (face_skin.at<uint8_t>(v, u)) {
-          const cv::Vec3f c = lab.at<cv::Vec3f>(v, u);
-          if (crown_colours.Distance(c) < skin_distance(c)) face_skin.at<uint8_t>(v, u) = 0;
+          const cv::Vec3f c = f.lab.at<cv::Vec3f>(v, u);
+          if (crown_colours.Distance(c) < skin.Distance(c)) face_skin.at<uint8_t>(v, u) = 0;
         }
 
-  // GrabCut seeds.
-  const double long_hair_h = h_chin - options.long_hair_below_chin * face_width_m;
-  cv::Mat labels(w, w, CV_8U, cv::Scalar(cv::GC_BGD));
-  for (int v = 0; v < w; ++v)
-    for (int u = 0; u < w; ++u) {
-      if (!inside.at<uint8_t>(v, u)) continue;
-      const double h = height.at<double>(v, u), a = off_centre.at<double>(v, u);
-      uint8_t& label = labels.at<uint8_t>(v, u);
-      const bool beside_neck = h > long_hair_h && a > options.long_hair_across * face_width_m;
-      label = h > h_chin || beside_neck ? cv::GC_PR_FGD : cv::GC_PR_BGD;
-      if (skin_like.at<uint8_t>(v, u)) label = cv::GC_PR_BGD;
-      // Nearer the skin's colour than the crown's: probably not hair (a receding forehead
-      // lighter or redder than the cheeks, which the skin model alone does not call skin).
-      if (label == cv::GC_PR_FGD && !crown_colours.empty() && skin.count > 0) {
-        const cv::Vec3f c = lab.at<cv::Vec3f>(v, u);
-        if (skin_distance(c) < crown_colours.Distance(c)) label = cv::GC_PR_BGD;
-      }
-      const bool neck = h < h_chin && a < options.neck_fraction * jaw_half;
-      if (neck || face.at<uint8_t>(v, u) || face_skin.at<uint8_t>(v, u)) label = cv::GC_BGD;
-    }
+  cv::Mat labels = GrabCutLabels(options, f, inside, skin_like, face_skin, crown_colours, skin);
   crown &= labels != cv::GC_BGD;
   if (cv::countNonZero(crown) == 0) {
     warn(
         "no hair-coloured crown found above the brows (bald head, headwear, or hair of the skin's "
         "colour?): the hair mask is a guess; check mask.png or give --mask");
-    crown = in_person & (height > crown_h);
+    crown = f.in_person & (f.height > f.crown_h);
     if (cv::countNonZero(crown) == 0)
       throw InvalidArgument(
           "EstimateHairMask: the person matte has nothing above the brows; give a hair mask "
           "instead");
   }
   labels.setTo(cv::GC_FGD, crown);
-
-  // GrabCut inside the person: outside it the image is one flat colour (no hair, skin or cloth
-  // has it), so the background model learns the face, skin and clothes, and dark hair is not lost
-  // to a dark background. Then the Gabor cue (texture_seed: its reference), the components
-  // touching the definite hair, small holes.
-  cv::Mat inside_only = bgr8.clone();
-  inside_only.setTo(cv::Scalar(255, 0, 255), ~in_person);
-  auto cut = [&](const cv::Mat& seed_labels, const cv::Mat& texture_seed) {
-    cv::Mat result = seed_labels.clone(), bgd_model, fgd_model;
-    cv::grabCut(inside_only, result, cv::Rect(), bgd_model, fgd_model, options.grabcut_iterations,
-                cv::GC_INIT_WITH_MASK);
-    cv::Mat hair = ((result == cv::GC_FGD) | (result == cv::GC_PR_FGD)) & in_person &
-                   (seed_labels != cv::GC_BGD);
-    hair.setTo(0, face | face_skin);
-    if (options.texture_ratio > 0 && cv::countNonZero(texture_seed) > 0)
-      DropUntexturedNearFace(options, small_rgb, texture_seed, face, height, crown_h, mpp, &hair);
-    KeepSeededComponentsAndFillHoles(seed_labels == cv::GC_FGD, options.max_hole_fraction, &hair);
-    hair.setTo(0, face | ~in_person);
-    return hair;
-  };
-  cv::Mat hair = cut(labels, crown);
-
-  // Headwear: the hair found above the crown level far in colour from the hair beside the face
-  // (a cap's crown against its band, or a hat against the hair under it). Then the cap — that
-  // hair above the brows of the crown's colours — is left out, and the hair is sought beside the
-  // face: the pixels next to its outline, from the chin to lock_above_brows over the brows, that
-  // are neither of the cap's colours nor skin-coloured (lock_skin_distance) become the definite
-  // hair of a second cut.
-  {
-    std::vector<cv::Vec3f> top, sides;
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u) {
-        if (!hair.at<uint8_t>(v, u)) continue;
-        const double h = height.at<double>(v, u);
-        if (h > crown_h) top.push_back(lab.at<cv::Vec3f>(v, u));
-        if (h < h_brow && h > 0.5 * h_chin && off_centre.at<double>(v, u) > 0.4 * face_width_m)
-          sides.push_back(lab.at<cv::Vec3f>(v, u));
-      }
-    const ColourModel top_model = FitColour(top, 1.0), side_model = FitColour(sides, 1.0);
-    const int min_count = static_cast<int>(std::lround(px(0.01) * px(0.01)));
-    const double delta = (top_model.mean - side_model.mean).norm();
-    if (top_model.count > min_count && side_model.count > min_count &&
-        delta > options.headwear_delta_e) {
-      // The cap's lower edge is the top of the bare forehead on the centre line: the hair beside
-      // the face below it (grey locks at the temples, often of the cap band's colour) is not cap.
-      double forehead_top = h_brow;
-      for (int v = 0; v < w; ++v)
-        for (int u = 0; u < w; ++u)
-          if (face_skin.at<uint8_t>(v, u) && off_centre.at<double>(v, u) < 0.15 * face_width_m)
-            forehead_top = std::max(forehead_top, height.at<double>(v, u));
-      cv::Mat cap = (hair | crown) & (height > forehead_top);
-      if (!crown_colours.empty())
-        for (int v = 0; v < w; ++v)
-          for (int u = 0; u < w; ++u)
-            if (cap.at<uint8_t>(v, u) &&
-                crown_colours.Distance(lab.at<cv::Vec3f>(v, u)) > options.cap_distance)
-              cap.at<uint8_t>(v, u) = 0;
-      cv::morphologyEx(cap, cap, cv::MORPH_CLOSE, Disk(2));
-      cv::dilate(cap, cap, Disk(1));
-      const ColourClusters cap_colours = ColourClusters::Fit(samples_of(cap), 5, 4.0);
-      cv::Mat near;
-      cv::dilate(face_outline, near, Disk(options.lock_band * face_width_m / mpp));
-      const cv::Mat band = near & ~face_outline & inside & ~cap &
-                           (height < h_brow + options.lock_above_brows * face_width_m) &
-                           (height > h_chin) & (off_centre > options.lock_across * face_width_m);
-      cv::Mat locks = cv::Mat::zeros(w, w, CV_8U);
-      for (int v = 0; v < w; ++v)
-        for (int u = 0; u < w; ++u) {
-          const cv::Vec3f c = lab.at<cv::Vec3f>(v, u);
-          if (band.at<uint8_t>(v, u) && cap_colours.Distance(c) > options.cap_distance &&
-              skin_distance(c) > options.lock_skin_distance)
-            locks.at<uint8_t>(v, u) = 255;
-        }
-      char text[260];
-      std::snprintf(text, sizeof text,
-                    "headwear suspected: the top of the head (L*a*b* %.0f %.0f %.0f) differs from "
-                    "the hair beside the face (%.0f %.0f %.0f) by ΔE %.0f; %s: check mask.png or "
-                    "give --mask",
-                    top_model.mean[0], top_model.mean[1], top_model.mean[2], side_model.mean[0],
-                    side_model.mean[1], side_model.mean[2], delta,
-                    cv::countNonZero(locks) > 0
-                        ? "it is left out and the hair sought beside the face"
-                        : "no hair found beside the face, so it is taken as hair");
-      warn(text);
-      if (cv::countNonZero(locks) > 0) {
-        labels.setTo(cv::GC_PR_FGD, labels == cv::GC_FGD);
-        labels.setTo(cv::GC_BGD, cap);
-        labels.setTo(cv::GC_FGD, locks);
-        hair = cut(labels, cv::Mat::zeros(w, w, CV_8U));
-      }
-    }
-  }
-
-  // Hair below the chin (long hair beside the neck) must continue the hair above it: when its
-  // mean colour is farther than long_hair_delta_e from that of the hair above the chin, it is
-  // clothes grown from a seed beside the jaw (a dark uniform under short hair), and is dropped.
-  {
-    const cv::Mat below = hair & (height <= h_chin);
-    const cv::Mat above = hair & (height > h_chin);
-    if (cv::countNonZero(below) > 0 && cv::countNonZero(above) > 0) {
-      const cv::Scalar lo = cv::mean(lab, below), hi = cv::mean(lab, above);
-      const double delta =
-          std::sqrt((lo[0] - hi[0]) * (lo[0] - hi[0]) + (lo[1] - hi[1]) * (lo[1] - hi[1]) +
-                    (lo[2] - hi[2]) * (lo[2] - hi[2]));
-      if (delta > options.long_hair_delta_e) hair.setTo(0, below);
-    }
-  }
-
-  // Doubts (the edge's warning waits for ContinueHairOutsidePhoto, below).
-  int edge_pixels = 0;
-  {
-    int edge = 0;
-    for (int v = 0; v < w; ++v)
-      for (int u = 0; u < w; ++u) {
-        if (!hair.at<uint8_t>(v, u)) continue;
-        const bool at_edge = u == 0 || v == 0 || u == w - 1 || v == w - 1 ||
-                             !small_cover.at<uint8_t>(std::max(v - 1, 0), u) ||
-                             !small_cover.at<uint8_t>(std::min(v + 1, w - 1), u) ||
-                             !small_cover.at<uint8_t>(v, std::max(u - 1, 0)) ||
-                             !small_cover.at<uint8_t>(v, std::min(u + 1, w - 1));
-        edge += at_edge;
-      }
-    if (edge > options.border_warning_fraction * w) edge_pixels = edge;
-    const double fraction =
-        cv::countNonZero(hair) / std::max(1.0, 1.0 * cv::countNonZero(face_outline));
-    if (fraction < options.min_hair_to_face || fraction > options.max_hair_to_face) {
-      char text[200];
-      std::snprintf(text, sizeof text,
-                    "the hair mask is %.2f times the face's area, outside the usual %.2f .. %.2f: "
-                    "check mask.png",
-                    fraction, options.min_hair_to_face, options.max_hair_to_face);
-      warn(text);
-    }
-  }
+  cv::Mat hair = CutHair(options, f, labels, crown, face_skin);
+  LeaveOutHeadwear(options, f, inside, crown, face_skin, crown_colours, skin, warn, &labels, &hair);
+  DropClothesBelowChin(options, f, &hair);
+  const int edge_pixels = HairAtEdgeAndShareWarning(options, f, hair, warn);
 
   // Back to S × S: blurred bilinear up-sampling, threshold ½, inside the person and the photo.
   cv::Mat soft, big;

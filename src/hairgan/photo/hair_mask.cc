@@ -308,11 +308,15 @@ int ContinueHairOutsidePhoto(const HairMaskOptions& options,
 // (FaceScale), "up" is perpendicular to the eye line.
 struct MaskFrame {
   int w = 0;
-  double mpp = 0;                // metres per work pixel
-  cv::Mat small_rgb, bgr8, lab;  // the aligned photo: RGB float, BGR bytes, L*a*b* float
-  cv::Mat in_person;             // matte ≥ person_threshold
-  cv::Mat small_cover;           // inside the photo
-  std::vector<Vector2d> l;       // the landmarks in work pixels
+  double mpp = 0;          // metres per work pixel
+  cv::Mat small_rgb, lab;  // the aligned photo: RGB float, L*a*b* float
+  cv::Mat in_person;       // matte ≥ person_threshold
+  // GrabCut's image: the photo's BGR bytes inside the person and one flat colour (magenta) outside,
+  // which no hair, skin or cloth has, so the background model learns the face, skin and clothes
+  // and dark hair is not lost to a dark background.
+  cv::Mat grabcut_image;
+  cv::Mat small_cover;      // inside the photo
+  std::vector<Vector2d> l;  // the landmarks in work pixels
   Vector2d eye_mid, up;
   double h_brow = 0, h_chin = 0, h_top = 0, crown_h = 0;  // heights over the eye line (m)
   double face_width_m = 0, jaw_half = 0;
@@ -341,12 +345,13 @@ MaskFrame MakeMaskFrame(const HairMaskOptions& options, const Image& aligned,
   f.mpp = ModelBox::Size().x() / w / FaceScale(options, aligned_landmarks, s);
   cv::Mat rgb(s, s, CV_32FC3, const_cast<float*>(aligned.pixels.data()));
   cv::resize(rgb, f.small_rgb, cv::Size(w, w), 0, 0, cv::INTER_AREA);
-  f.small_rgb.convertTo(f.bgr8, CV_8UC3, 255.0);
-  cv::cvtColor(f.bgr8, f.bgr8, cv::COLOR_RGB2BGR);
+  f.small_rgb.convertTo(f.grabcut_image, CV_8UC3, 255.0);
+  cv::cvtColor(f.grabcut_image, f.grabcut_image, cv::COLOR_RGB2BGR);
   cv::cvtColor(f.small_rgb, f.lab, cv::COLOR_RGB2Lab);
   cv::Mat person_full(s, s, CV_32F, const_cast<float*>(person.data())), matte;
   cv::resize(person_full, matte, cv::Size(w, w), 0, 0, cv::INTER_AREA);
   f.in_person = matte >= options.person_threshold;
+  f.grabcut_image.setTo(cv::Scalar(255, 0, 255), ~f.in_person);
   f.small_cover =
       coverage.empty() ? cv::Mat(w, w, CV_8U, cv::Scalar(255)) : ShrinkBinary(coverage, s, w);
 
@@ -463,16 +468,12 @@ cv::Mat GrabCutLabels(const HairMaskOptions& options, const MaskFrame& f, const 
   return labels;
 }
 
-// GrabCut inside the person: outside it the image is one flat colour (no hair, skin or cloth has
-// it), so the background model learns the face, skin and clothes, and dark hair is not lost to a
-// dark background. Then the Gabor cue (texture_seed: its reference), the components touching the
-// definite hair, small holes.
+// GrabCut inside the person (MaskFrame::grabcut_image), then the Gabor cue (texture_seed: its
+// reference), the components touching the definite hair, small holes.
 cv::Mat CutHair(const HairMaskOptions& options, const MaskFrame& f, const cv::Mat& seed_labels,
                 const cv::Mat& texture_seed, const cv::Mat& face_skin) {
-  cv::Mat inside_only = f.bgr8.clone();
-  inside_only.setTo(cv::Scalar(255, 0, 255), ~f.in_person);
   cv::Mat result = seed_labels.clone(), bgd_model, fgd_model;
-  cv::grabCut(inside_only, result, cv::Rect(), bgd_model, fgd_model, options.grabcut_iterations,
+  cv::grabCut(f.grabcut_image, result, cv::Rect(), bgd_model, fgd_model, options.grabcut_iterations,
               cv::GC_INIT_WITH_MASK);
   cv::Mat hair = ((result == cv::GC_FGD) | (result == cv::GC_PR_FGD)) & f.in_person &
                  (seed_labels != cv::GC_BGD);
